@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(slamfuse VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SLAMFUSE_WERROR "Treat warnings as errors" OFF)
+option(SLAMFUSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SLAMFUSE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SLAMFUSE_TESTS "Build the tests" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+if(SLAMFUSE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SLAMFUSE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(SLAMFUSE_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Default folder of the real dataset slices (SLAM_DATA overrides at run time)")
+
+configure_file(lib/version.hpp.in ${CMAKE_BINARY_DIR}/generated/slamfuse/version.hpp @ONLY)
+include_directories(${CMAKE_SOURCE_DIR}/lib ${CMAKE_BINARY_DIR}/generated)
+
+# Every folder of lib/ and tools/ with a CMakeLists.txt is one concern; it declares its own target.
+file(GLOB SLAMFUSE_LIB_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/lib/*)
+foreach(dir ${SLAMFUSE_LIB_DIRS})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(SLAMFUSE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+file(GLOB SLAMFUSE_TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tools/*)
+foreach(dir ${SLAMFUSE_TOOL_DIRS})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(SLAMFUSE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

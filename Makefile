@@ -1,0 +1,63 @@
+# slamfuse: top-level entry points. The build itself is CMake; this file only drives it.
+BUILD      ?= build
+JOBS       ?= $(shell nproc)
+CMAKE_ARGS ?=
+CTEST_ARGS ?=
+export SLAM_DATA ?= $(abspath ../shared/data)
+# In CI (CI=true) warnings are errors.
+ifeq ($(CI),true)
+CMAKE_ARGS += -DSLAMFUSE_WERROR=ON
+endif
+
+# Debian 12 packages the project needs: one list per concern in scripts/packages/*.txt ('#' comments).
+DEB_PACKAGES := $(shell sed -e 's/\#.*//' scripts/packages/*.txt | sort -u)
+
+.PHONY: all build deps test demo sanitize fuzz bench format clean
+
+all: build
+
+# Installs only what is missing; apt-get update runs once, and only when something is missing.
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:" $$missing; \
+	  if [ "$$(id -u)" != 0 ]; then echo "make deps: run as root (or with sudo) to install packages" >&2; exit 1; fi; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	else echo "all packages present"; fi
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) $(CMAKE_ARGS)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+# The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize:
+	$(MAKE) test BUILD=build-sanitize CMAKE_ARGS="-DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug $(CMAKE_ARGS)"
+
+# libFuzzer on the stream reader for FUZZ_SECONDS (corpus kept in build-fuzz/corpus).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	cmake -S . -B build-fuzz -DSLAMFUSE_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_reader
+	scripts/run-fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
+# Every scripts/bench-NAME.sh is a benchmark: `make bench-NAME` runs one, `make bench` all.
+# Each writes bench/results/NAME.json and prints a table.
+BENCHES := $(patsubst scripts/bench-%.sh,bench-%,$(wildcard scripts/bench-*.sh))
+.PHONY: $(BENCHES)
+bench: $(BENCHES)
+$(BENCHES): bench-%: build
+	scripts/bench-$*.sh $(BUILD)
+
+demo: build
+	scripts/demo.sh $(BUILD)
+
+format:
+	find lib tools tests bench fuzz -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) build-sanitize build-fuzz

@@ -1,0 +1,120 @@
+#include "cli/cli.hpp"
+
+#include "slamfuse/version.hpp"
+#include "stream/error.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace slamfuse::cli {
+namespace {
+
+std::string g_tool = "slamfuse";
+
+void print_error(const std::string& message) {
+    std::fprintf(stderr, "%s: error: %s\n", g_tool.c_str(), message.c_str());
+    std::fflush(stderr);
+}
+
+double now_s() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+} // namespace
+
+std::string_view tool_name() { return g_tool; }
+
+int run(std::string_view tool, const std::function<int()>& body) {
+    g_tool = std::string(tool);
+    std::signal(SIGPIPE, SIG_IGN);
+    try {
+        const int code = body();
+        std::fflush(stdout);
+        return code;
+    } catch (const stream::BrokenPipe&) {
+        return kOk;
+    } catch (const UsageError& e) {
+        print_error(e.what());
+        return kUsage;
+    } catch (const stream::StreamError& e) {
+        print_error(e.what());
+        return kCorrupt;
+    } catch (const Failure& e) {
+        print_error(e.what());
+        return e.code();
+    } catch (const std::exception& e) {
+        print_error(e.what());
+        return kFailure;
+    }
+}
+
+int open_input(const std::string& path, bool force) {
+    int fd = STDIN_FILENO;
+    if (path != "-") {
+        fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) throw Failure("cannot open " + path + ": " + std::strerror(errno));
+    }
+    if (!force && ::isatty(fd))
+        throw UsageError("refusing to read a binary stream from a terminal: pipe one in, give -i FILE, or --force");
+    return fd;
+}
+
+int open_output(const std::string& path, bool force) {
+    int fd = STDOUT_FILENO;
+    if (path != "-") {
+        fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (fd < 0) throw Failure("cannot create " + path + ": " + std::strerror(errno));
+    }
+    if (!force && ::isatty(fd))
+        throw UsageError("refusing to write a binary stream to a terminal: redirect it, give -o FILE, or --force");
+    return fd;
+}
+
+void warn(const std::string& message) { std::fprintf(stderr, "%s: warning: %s\n", g_tool.c_str(), message.c_str()); }
+
+stream::Provenance provenance(int argc, char** argv) {
+    stream::Provenance p;
+    p.tool = g_tool;
+    p.version = kVersion;
+    for (int i = 1; i < argc; ++i) p.args.emplace_back(argv[i]);
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    p.started_utc = buf;
+    return p;
+}
+
+Progress::Progress(std::string label, std::uint64_t total)
+    : label_(std::move(label)), total_(total), enabled_(::isatty(STDERR_FILENO) != 0), started_(now_s()) {}
+
+Progress::~Progress() { finish(); }
+
+void Progress::update(std::uint64_t done) {
+    if (!enabled_) return;
+    const double t = now_s();
+    if (t - last_ < 0.2) return;
+    last_ = t;
+    shown_ = true;
+    const double rate = done / std::max(t - started_, 1e-9);
+    if (total_ > 0)
+        std::fprintf(stderr, "\r%s: %s %llu/%llu (%.0f%%, %.1f/s)   ", g_tool.c_str(), label_.c_str(),
+                     static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
+                     100.0 * done / total_, rate);
+    else
+        std::fprintf(stderr, "\r%s: %s %llu (%.1f/s)   ", g_tool.c_str(), label_.c_str(),
+                     static_cast<unsigned long long>(done), rate);
+}
+
+void Progress::finish() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+}
+
+} // namespace slamfuse::cli

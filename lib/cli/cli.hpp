@@ -1,0 +1,69 @@
+#pragma once
+// Behaviour every slamfuse tool shares: errors, exit codes, terminal guards, inputs and outputs.
+#include "stream/records.hpp"
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace slamfuse::cli {
+
+/// Exit codes of every tool (docs/cli.md).
+enum Exit : int {
+    kOk = 0,
+    kFailure = 1, // the job failed: missing file, bad dataset, failed check
+    kUsage = 2,   // bad command line or config
+    kCorrupt = 3, // corrupt or truncated input stream
+};
+
+/// Bad command line or configuration: exit 2.
+class UsageError : public std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+/// Any failure with a chosen exit code.
+class Failure : public std::runtime_error {
+  public:
+    Failure(const std::string& what, int code = kFailure) : std::runtime_error(what), code_(code) {}
+    int code() const { return code_; }
+
+  private:
+    int code_;
+};
+
+/// Runs a tool's body, prints any error once as "<tool>: error: <message>" and maps it to an exit code:
+/// UsageError 2, stream::StreamError 3, Failure its code, anything else 1. A broken pipe downstream
+/// ends the tool quietly with 0. SIGPIPE is ignored so that it surfaces as EPIPE.
+int run(std::string_view tool, const std::function<int()>& body);
+
+/// The tool name that run() was given, for messages.
+std::string_view tool_name();
+
+/// "-" is stdin; else the file is opened. A terminal is refused unless `force`.
+int open_input(const std::string& path, bool force);
+/// "-" is stdout; else the file is created. A terminal is refused unless `force`.
+int open_output(const std::string& path, bool force);
+
+/// Prints "<tool>: warning: <message>" on stderr.
+void warn(const std::string& message);
+
+/// The provenance record of this stage: tool, version, arguments, start time.
+stream::Provenance provenance(int argc, char** argv);
+
+/// A one-line progress indicator on stderr, only when stderr is a terminal; at most 5 updates/s.
+class Progress {
+  public:
+    explicit Progress(std::string label, std::uint64_t total = 0);
+    ~Progress();
+    void update(std::uint64_t done);
+    void finish();
+
+  private:
+    std::string label_;
+    std::uint64_t total_;
+    bool enabled_;
+    double started_, last_ = 0;
+    bool shown_ = false;
+};
+
+} // namespace slamfuse::cli

@@ -1,0 +1,29 @@
+#pragma once
+// Where a Reader's bytes come from: a memory mapping of a regular file, or blocks read from a pipe.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+namespace slamfuse::stream {
+
+class Source {
+  public:
+    virtual ~Source() = default;
+    /// Make `n` bytes from the current position available; returns how many are (fewer only at EOF).
+    virtual std::size_t ensure(std::size_t n) = 0;
+    /// The current position's bytes; valid until the next ensure().
+    virtual const std::byte* data() const = 0;
+    virtual void consume(std::size_t n) = 0;
+    virtual bool mapped() const = 0;
+    /// Bytes consumed since the stream's start.
+    std::uint64_t position() const { return position_; }
+
+  protected:
+    std::uint64_t position_ = 0;
+};
+
+/// A mapping when `fd` is a regular file positioned at a 64-byte boundary (and `allow_mmap`), else a
+/// block reader whose buffer grows only as bytes arrive.
+std::unique_ptr<Source> open_source(int fd, bool allow_mmap);
+
+} // namespace slamfuse::stream

@@ -1,0 +1,145 @@
+#include "stream/writer.hpp"
+
+#include "stream/crc32c.hpp"
+#include "stream/error.hpp"
+#include "stream/reader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <sys/uio.h>
+#include <system_error>
+#include <unistd.h>
+
+namespace slamfuse::stream {
+namespace {
+
+constexpr std::byte kZeros[kAlignment]{};
+
+std::span<const std::byte> padding_for(std::uint64_t payload) {
+    return {kZeros, static_cast<std::size_t>(padded(payload) - payload)};
+}
+
+template <class T> std::span<const std::byte> bytes_of(const T& value) {
+    return {reinterpret_cast<const std::byte*>(&value), sizeof(T)};
+}
+
+} // namespace
+
+std::uint32_t header_crc(const RecordHeader& h) { return crc32c(&h, offsetof(RecordHeader, header_crc)); }
+std::uint32_t header_crc(const FileHeader& h) { return crc32c(&h, offsetof(FileHeader, crc)); }
+
+FileHeader make_file_header() {
+    FileHeader h{};
+    std::memcpy(h.magic.data(), kMagic.data(), kMagic.size());
+    h.major = kVersionMajor;
+    h.minor = kVersionMinor;
+    h.header_size = sizeof(FileHeader);
+    h.crc = header_crc(h);
+    return h;
+}
+
+RecordHeader make_header(RecordType type, const RecordMeta& meta, std::uint64_t sequence,
+                         std::span<const std::byte> head, std::span<const std::byte> body, bool payload_crc) {
+    RecordHeader h{};
+    h.type = static_cast<std::uint32_t>(type);
+    h.payload_size = head.size() + body.size();
+    h.sequence = sequence;
+    h.frame_id = meta.frame_id;
+    h.stamp_ns = meta.stamp_ns;
+    h.sensor_id = meta.sensor_id;
+    if (payload_crc) {
+        h.flags |= kFlagPayloadCrc;
+        h.payload_crc = crc32c(body.data(), body.size(), crc32c(head.data(), head.size()));
+    }
+    h.header_crc = header_crc(h);
+    return h;
+}
+
+Writer::Writer(int fd, WriterOptions options) : fd_(fd), options_(options) {
+    raise_pipe_size(fd);
+    buffer_.reserve(options_.buffer_size);
+    const FileHeader h = make_file_header();
+    append(bytes_of(h));
+}
+
+Writer::~Writer() {
+    try {
+        flush(); // every good record reaches the next stage, even when this stage fails
+    } catch (...) {
+    }
+}
+
+void Writer::write(RecordType type, const RecordMeta& meta, const Payload& payload) {
+    const std::span<const std::byte> head(payload.head);
+    emit(make_header(type, meta, sequence_, head, payload.body, options_.payload_crc), head, payload.body);
+}
+
+void Writer::write(const SensorInfo& sensor) { write(RecordMeta{sensor.id, kNoFrame, 0}, sensor); }
+
+void Writer::forward(const Record& record) {
+    RecordHeader h = record.header;
+    h.sequence = sequence_;
+    h.header_crc = header_crc(h);
+    emit(h, record.payload, {});
+}
+
+void Writer::finish() {
+    if (finished_) return;
+    write(RecordMeta{}, End{sequence_});
+    flush();
+    finished_ = true;
+}
+
+void Writer::emit(RecordHeader h, std::span<const std::byte> head, std::span<const std::byte> body) {
+    const std::uint64_t payload = head.size() + body.size();
+    const std::uint64_t total = sizeof h + padded(payload);
+    ++sequence_;
+    bytes_ += total;
+    if (total <= options_.buffer_size / 4) {
+        if (buffer_.size() + total > options_.buffer_size) flush();
+        append(bytes_of(h));
+        append(head);
+        append(body);
+        append(padding_for(payload));
+        return;
+    }
+    flush();
+    write_all({bytes_of(h), head, body, padding_for(payload)});
+}
+
+void Writer::append(std::span<const std::byte> bytes) { buffer_.insert(buffer_.end(), bytes.begin(), bytes.end()); }
+
+void Writer::flush() {
+    if (buffer_.empty()) return;
+    write_all({std::span<const std::byte>(buffer_)});
+    buffer_.clear();
+}
+
+// writev straight from the caller's memory (a mapping, pixels, points), resuming after partial writes.
+void Writer::write_all(std::initializer_list<std::span<const std::byte>> parts) {
+    iovec iov[8];
+    int count = 0;
+    for (auto p : parts)
+        if (!p.empty()) iov[count++] = {const_cast<std::byte*>(p.data()), p.size()};
+    iovec* first = iov;
+    while (count > 0) {
+        const ssize_t n = ::writev(fd_, first, count);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            if (errno == EPIPE) throw BrokenPipe();
+            throw std::system_error(errno, std::generic_category(), "write");
+        }
+        auto left = static_cast<std::size_t>(n);
+        while (count > 0 && left >= first->iov_len) {
+            left -= first->iov_len;
+            ++first;
+            --count;
+        }
+        if (count > 0) {
+            first->iov_base = static_cast<char*>(first->iov_base) + left;
+            first->iov_len -= left;
+        }
+    }
+}
+
+} // namespace slamfuse::stream
