@@ -1,0 +1,38 @@
+#include "geometry/se3.hpp"
+
+#include <cmath>
+
+namespace slamfuse::geometry {
+
+Pose3 make_pose(const Eigen::Vector3d& t, const Eigen::Quaterniond& q) {
+    Pose3 T = Pose3::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() = t;
+    return T;
+}
+
+Pose3 from_stream(const stream::Pose& pose) {
+    return make_pose({pose.t[0], pose.t[1], pose.t[2]},
+                     Eigen::Quaterniond(pose.q[3], pose.q[0], pose.q[1], pose.q[2]));
+}
+
+stream::Pose to_stream(const Pose3& pose) {
+    Eigen::Quaterniond q(pose.linear());
+    q.normalize();
+    const Eigen::Vector3d& t = pose.translation();
+    return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
+}
+
+double rotation_angle(const Eigen::Matrix3d& R) {
+    const Eigen::Vector3d v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+    return std::atan2(0.5 * v.norm(), 0.5 * (R.trace() - 1.0));
+}
+
+Pose3 apply(const Sim3& S, const Pose3& pose) {
+    Pose3 out = Pose3::Identity();
+    out.linear() = S.rotation * pose.linear();
+    out.translation() = S.scale * (S.rotation * pose.translation()) + S.translation;
+    return out;
+}
+
+} // namespace slamfuse::geometry
