@@ -34,25 +34,26 @@ set(SLAMFUSE_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Default folde
 configure_file(lib/version.hpp.in ${CMAKE_BINARY_DIR}/generated/slamfuse/version.hpp @ONLY)
 include_directories(${CMAKE_SOURCE_DIR}/lib ${CMAKE_BINARY_DIR}/generated)
 
-# Every folder of lib/ and tools/ with a CMakeLists.txt is one concern; it declares its own target.
-file(GLOB SLAMFUSE_LIB_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/lib/*)
-foreach(dir ${SLAMFUSE_LIB_DIRS})
-  if(EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# Every folder of lib/, tools/ and tests/ with a CMakeLists.txt is one concern; it declares its own
+# targets. SLAMFUSE_ONLY (a list of folder names) limits the build to those folders.
+set(SLAMFUSE_ONLY "" CACHE STRING "Build only these folders of lib/, tools/ and tests/ (empty: all)")
+function(slamfuse_add_folders parent)
+  file(GLOB dirs LIST_DIRECTORIES true ${parent}/*)
+  foreach(dir ${dirs})
+    get_filename_component(name ${dir} NAME)
+    if(EXISTS ${dir}/CMakeLists.txt AND (NOT SLAMFUSE_ONLY OR name IN_LIST SLAMFUSE_ONLY OR name STREQUAL "support"))
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()
+slamfuse_add_folders(${CMAKE_SOURCE_DIR}/lib)
 
 if(SLAMFUSE_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
 
-file(GLOB SLAMFUSE_TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tools/*)
-foreach(dir ${SLAMFUSE_TOOL_DIRS})
-  if(EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+slamfuse_add_folders(${CMAKE_SOURCE_DIR}/tools)
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
