@@ -51,8 +51,11 @@ std::string bin(const std::string& tool) { return std::string(SLAMFUSE_BIN_DIR) 
 
 Run sh(const std::string& command) {
     const std::string dir = temp_dir();
-    const std::string out = dir + "/out", err = dir + "/err";
-    const std::string full = "( " + command + " ) >'" + out + "' 2>'" + err + "' </dev/null";
+    const std::string out = dir + "/out", err = dir + "/err", script = dir + "/cmd.sh";
+    {
+        std::ofstream(script) << command << "\n";
+    }
+    const std::string full = "bash '" + script + "' >'" + out + "' 2>'" + err + "' </dev/null";
     Run r;
     const int status = std::system(full.c_str());
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -17,7 +17,7 @@ struct Run {
     int exit_code = -1;
     std::string out, err;
 };
-/// Runs a shell command, capturing stdout and stderr.
+/// Runs a bash command (stdin from /dev/null), capturing stdout and stderr.
 Run sh(const std::string& command);
 
 std::vector<std::byte> read_file(const std::string& path);

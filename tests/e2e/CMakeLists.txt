@@ -1,0 +1,5 @@
+slamfuse_add_tests(test_e2e_stream test_info.cpp)
+add_dependencies(test_e2e_stream stream-fixture)
+if(TARGET slam-convert)
+  add_dependencies(test_e2e_stream slam-convert)
+endif()
