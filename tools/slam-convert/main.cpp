@@ -1,9 +1,14 @@
-// slam-convert: datasets into a slamfuse stream; `info` looks inside a stream.
+// slam-convert: datasets into a slamfuse stream; `info` looks inside a stream; `export` writes trajectories.
 #include "cli/options.hpp"
+#include "datasets/euroc.hpp"
+#include "datasets/kitti.hpp"
+#include "datasets/tum.hpp"
 #include "stream/reader.hpp"
 #include "stream/summary.hpp"
+#include "stream/writer.hpp"
 
 #include <cstdio>
+#include <functional>
 
 using namespace slamfuse;
 
@@ -21,11 +26,24 @@ int info(const cli::StreamOptions& io, bool json, bool verify) {
     return cli::kOk;
 }
 
+/// Runs one reader into the output; the end record goes out only when the reader succeeded.
+int convert(const cli::StreamOptions& io, int argc, char** argv,
+            const std::function<datasets::ConvertReport(datasets::ConvertContext&)>& reader) {
+    stream::Writer writer(cli::open_output(io.output, io.force));
+    datasets::ConvertContext context{writer, cli::provenance(argc, argv)};
+    const datasets::ConvertReport report = reader(context); // a DatasetError exits 1, with no end record
+    writer.finish();
+    for (const std::string& w : report.warnings)
+        cli::warn(w);
+    return cli::kOk;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     return cli::run("slam-convert", [&]() -> int {
-        auto app_ptr = cli::make_app("Convert SLAM datasets into one slamfuse stream, and look inside streams.");
+        auto app_ptr =
+            cli::make_app("Convert SLAM datasets into one slamfuse stream, and look inside streams.");
         CLI::App& app = *app_ptr;
         app.require_subcommand(1);
 
@@ -37,9 +55,44 @@ int main(int argc, char** argv) {
         info_cmd->add_flag("--json", json, "print one JSON document (schema slamfuse.info/1)");
         info_cmd->add_flag("--verify", verify, "also check every payload CRC");
 
+        datasets::KittiOptions kitti;
+        auto* kitti_cmd = app.add_subcommand("kitti", "KITTI raw drive folder or odometry sequence folder");
+        kitti_cmd->add_option("path", kitti.path, "DATE/DATE_drive_NNNN_sync/ or dataset/sequences/NN/")
+            ->required();
+        kitti_cmd->add_flag("!--no-lidar", kitti.lidar, "leave out the Velodyne scans");
+        kitti_cmd->add_flag("!--no-images", kitti.images, "leave out the camera images");
+
+        datasets::TumOptions tum;
+        auto* tum_cmd = app.add_subcommand("tum", "TUM RGB-D folder (rgb.txt, depth.txt, groundtruth.txt)");
+        tum_cmd->add_option("path", tum.path, "rgbd_dataset_freiburgN_NAME/")->required();
+        tum_cmd->add_option("--camera", tum.camera_file,
+                            "camera file 'fx fy cx cy [d0..d4]' (default: from the folder name)");
+        tum_cmd
+            ->add_option("--max-difference", tum.max_difference_s,
+                         "largest rgb-depth time difference to pair, s")
+            ->capture_default_str();
+        tum_cmd->add_option("--offset", tum.offset_s, "time offset added to depth stamps, s")
+            ->capture_default_str();
+        tum_cmd->add_option("--depth-scale", tum.depth_scale, "raw depth units per metre")
+            ->capture_default_str();
+
+        datasets::EurocOptions euroc;
+        auto* euroc_cmd = app.add_subcommand("euroc", "EuRoC MAV ASL folder (mav0/ or its parent)");
+        euroc_cmd->add_option("path", euroc.path, "MH_01_easy/ or MH_01_easy/mav0/")->required();
+        euroc_cmd->add_option("--groundtruth", euroc.groundtruth,
+                              "ground truth as a TUM or EuRoC trajectory file");
+
+        for (auto* sub : {kitti_cmd, tum_cmd, euroc_cmd})
+            cli::add_output(*sub, io);
+
         int code = 0;
         if (!cli::parse(app, argc, argv, code)) return code;
         if (*info_cmd) return info(io, json, verify);
+        if (*kitti_cmd)
+            return convert(io, argc, argv, [&](auto& c) { return datasets::convert_kitti(kitti, c); });
+        if (*tum_cmd) return convert(io, argc, argv, [&](auto& c) { return datasets::convert_tum(tum, c); });
+        if (*euroc_cmd)
+            return convert(io, argc, argv, [&](auto& c) { return datasets::convert_euroc(euroc, c); });
         return cli::kOk;
     });
 }

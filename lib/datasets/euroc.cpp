@@ -1,0 +1,174 @@
+#include "datasets/euroc.hpp"
+
+#include "datasets/frames.hpp"
+#include "datasets/image_file.hpp"
+#include "datasets/output.hpp"
+#include "datasets/text.hpp"
+#include "datasets/timed.hpp"
+#include "datasets/yaml_lite.hpp"
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace slamfuse::datasets {
+namespace {
+
+stream::Pose T_BS(const YamlLite& y) {
+    const auto m = y.numbers("T_BS.data");
+    if (m.size() != 16)
+        throw DatasetError(y.path + ": T_BS.data has " + std::to_string(m.size()) + " numbers, expected 16");
+    return geometry::to_stream(from_rows_3x4(m.data()));
+}
+
+stream::SensorInfo camera_info(const std::string& dir, std::uint16_t id, const ImageShape& shape) {
+    const YamlLite y = read_yaml_lite(join(dir, "sensor.yaml"));
+    stream::SensorInfo s;
+    s.id = id;
+    s.kind = stream::SensorKind::Camera;
+    s.name = fs::path(dir).filename().string();
+    s.rate_hz = y.number("rate_hz");
+    s.T_body_sensor = T_BS(y);
+    const auto res = y.numbers("resolution");
+    if (res.size() != 2) throw DatasetError(y.path + ": 'resolution' is not [width, height]");
+    if (res[0] != shape.width || res[1] != shape.height)
+        throw DatasetError(y.path + ": resolution " + std::to_string(int(res[0])) + "x" +
+                           std::to_string(int(res[1])) + " does not match the images (" +
+                           std::to_string(shape.width) + "x" + std::to_string(shape.height) + ")");
+    s.width = shape.width;
+    s.height = shape.height;
+    s.format = stream::PixelFormat::Mono8;
+    s.camera_model = y.text("camera_model");
+    const auto k = y.numbers("intrinsics");
+    if (k.size() != 4) throw DatasetError(y.path + ": 'intrinsics' is not [fu, fv, cu, cv]");
+    s.intrinsics = {k[0], k[1], k[2], k[3]};
+    const std::string model = y.text("distortion_model");
+    s.distortion_model = model == "radial-tangential" ? "radtan" : model;
+    s.distortion = y.numbers("distortion_coefficients");
+    return s;
+}
+
+} // namespace
+
+ConvertReport convert_euroc(const EurocOptions& o, ConvertContext& out) {
+    ConvertReport report;
+    const std::string mav0 = is_dir(join(o.path, "mav0")) ? join(o.path, "mav0") : o.path;
+    require_dir(join(mav0, "cam0"), "EuRoC cam0 (give mav0/ or its parent)");
+    const std::string cam0 = join(mav0, "cam0"), cam1 = join(mav0, "cam1"), imu0 = join(mav0, "imu0");
+    const FileList left = read_file_list(join(cam0, "data.csv"), join(cam0, "data"), true);
+    const bool stereo = is_dir(cam1);
+    FileList right;
+    if (stereo) {
+        right = read_file_list(join(cam1, "data.csv"), join(cam1, "data"), true);
+        if (right.stamps.size() != left.stamps.size())
+            throw DatasetError(join(cam1, "data.csv") + ": " + std::to_string(right.stamps.size()) +
+                               " images, cam0 has " + std::to_string(left.stamps.size()));
+        for (std::size_t i = 0; i < left.stamps.size(); ++i)
+            if (right.stamps[i] != left.stamps[i])
+                throw DatasetError(join(cam1, "data.csv") + ": image " + std::to_string(i + 1) + " at " +
+                                   std::to_string(right.stamps[i]) + " ns, cam0's at " +
+                                   std::to_string(left.stamps[i]));
+    }
+    if (left.stamps.empty()) throw DatasetError(join(cam0, "data.csv") + ": no images listed");
+
+    std::vector<stream::ImuSample> imu;
+    std::vector<std::int64_t> imu_stamps;
+    if (const std::string p = join(imu0, "data.csv"); is_file(p)) {
+        for (const Line& l : read_lines(p)) {
+            const auto f = split_fields(l.text);
+            if (f.size() != 7)
+                throw DatasetError(at(p, l.number) + ": expected 7 columns (timestamp, w xyz, a xyz)");
+            const auto v = parse_numbers(l, p);
+            stream::ImuSample s{};
+            try {
+                s.stamp_ns = parse_int_ns(f[0]);
+            } catch (const std::invalid_argument& e) {
+                throw DatasetError(at(p, l.number) + ": " + e.what());
+            }
+            s.gyro = {v[1], v[2], v[3]};
+            s.accel = {v[4], v[5], v[6]};
+            imu.push_back(s);
+            imu_stamps.push_back(s.stamp_ns);
+        }
+        require_increasing(imu_stamps, p);
+    } else {
+        report.warnings.push_back(p + ": missing; no IMU");
+    }
+
+    geometry::Trajectory gt;
+    const std::string gt_csv = join(join(mav0, "state_groundtruth_estimate0"), "data.csv");
+    if (!o.groundtruth.empty())
+        gt = read_ground_truth(o.groundtruth);
+    else if (is_file(gt_csv))
+        gt = read_ground_truth(gt_csv);
+    else
+        report.warnings.push_back(gt_csv + ": missing (and no --groundtruth); no ground truth");
+
+    const ImageShape shape = probe_image(left.files[0], stream::PixelFormat::Mono8);
+
+    stream::StreamInfo info;
+    info.dataset = "euroc";
+    const fs::path parent = fs::path(mav0).lexically_normal().parent_path();
+    info.sequence = parent.filename().string();
+    info.source = o.path;
+    info.extra["body_frame"] = "imu0 (EuRoC B)";
+    if (!gt.empty()) info.extra["groundtruth"] = o.groundtruth.empty() ? gt_csv : o.groundtruth;
+    begin_stream(out.writer, info, out.provenance);
+
+    enum : std::uint16_t { kCam0 = 0, kCam1 = 1, kPair = 2, kImu = 3, kGt = 4 };
+    out.writer.write(camera_info(cam0, kCam0, shape));
+    if (stereo) {
+        out.writer.write(camera_info(cam1, kCam1, shape));
+        stream::SensorInfo pair;
+        pair.id = kPair;
+        pair.kind = stream::SensorKind::StereoPair;
+        pair.name = "stereo";
+        pair.rate_hz = 20;
+        pair.members = {kCam0, kCam1};
+        out.writer.write(pair);
+    }
+    if (!imu.empty()) {
+        const YamlLite y = read_yaml_lite(join(imu0, "sensor.yaml"));
+        stream::SensorInfo s;
+        s.id = kImu;
+        s.kind = stream::SensorKind::Imu;
+        s.name = "imu0";
+        s.rate_hz = y.number("rate_hz");
+        s.T_body_sensor = T_BS(y);
+        s.gyro_noise = y.number("gyroscope_noise_density");
+        s.gyro_random_walk = y.number("gyroscope_random_walk");
+        s.accel_noise = y.number("accelerometer_noise_density");
+        s.accel_random_walk = y.number("accelerometer_random_walk");
+        out.writer.write(s);
+    }
+    if (!gt.empty()) {
+        stream::SensorInfo s;
+        s.id = kGt;
+        s.kind = stream::SensorKind::GroundTruth;
+        s.name = "groundtruth";
+        s.rate_hz = 200;
+        s.reference = "body";
+        out.writer.write(s);
+    }
+
+    const auto imu_bounds = batch_bounds(imu_stamps, left.stamps);
+    const auto gt_bounds = batch_bounds(gt.stamps_ns, left.stamps);
+    const std::size_t n = left.stamps.size();
+    for (std::size_t f = 0; f < n; ++f) {
+        write_imu(out.writer, kImu, f, left.stamps[f], imu, imu_bounds[f], imu_bounds[f + 1]);
+        write_poses(out.writer, kGt, f, gt, gt_bounds[f], gt_bounds[f + 1]);
+        write_image_file(out.writer, stream::RecordType::Image, {kCam0, f, left.stamps[f]}, left.files[f],
+                         shape);
+        if (stereo)
+            write_image_file(out.writer, stream::RecordType::Image, {kCam1, f, right.stamps[f]},
+                             right.files[f], shape);
+        ++report.frames;
+    }
+    write_poses(out.writer, kGt, n - 1, gt, gt_bounds[n], gt_bounds[n + 1]);
+    if (imu_bounds[n + 1] > imu_bounds[n])
+        report.warnings.push_back(std::to_string(imu_bounds[n + 1] - imu_bounds[n]) +
+                                  " IMU samples after the last frame are left out");
+    return report;
+}
+
+} // namespace slamfuse::datasets
