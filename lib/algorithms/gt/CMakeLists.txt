@@ -1,0 +1,1 @@
+target_sources(slam_algorithms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gt.cpp)

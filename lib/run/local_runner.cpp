@@ -1,0 +1,65 @@
+#include "run/clock.hpp"
+#include "run/runner.hpp"
+
+#include <algorithm>
+
+namespace slamfuse::run {
+
+namespace {
+
+class LocalRunner final : public Runner {
+  public:
+    LocalRunner(const AlgorithmInfo& info, const Params& params)
+        : info_(info), algorithm_(info.make(params)) {}
+    const std::string& name() const override { return info_.name; }
+    bool consumes(stream::SensorKind kind) const override { return run::consumes(info_, kind); }
+
+    void begin(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
+        for (const SensorNeed& need : info_.sensors) {
+            const bool present = std::any_of(sensors.begin(), sensors.end(),
+                                             [&](const auto& s) { return s.second.kind == need.kind; });
+            if (need.required && !present)
+                throw AlgorithmFailure(stream::EventKind::Error, info_.name + " needs a " +
+                                                                     stream::to_string(need.kind) +
+                                                                     " sensor and the stream describes none");
+        }
+        guard([&] { algorithm_->init(sensors); });
+    }
+
+    Step process(const stream::Record& record) override {
+        Step step;
+        stream::prefault(record.payload); // a lazily mapped frame must not fault inside the clock
+        guard([&] {
+            const Stopwatch clock;
+            step.output = algorithm_->process(record);
+            step.timing = clock.elapsed();
+        });
+        return step;
+    }
+
+    std::vector<FinalPose> finish() override {
+        std::vector<FinalPose> poses;
+        guard([&] { poses = algorithm_->finish(); });
+        return poses;
+    }
+
+  private:
+    template <class F> void guard(F&& f) {
+        try {
+            f();
+        } catch (const std::exception& e) {
+            throw AlgorithmFailure(stream::EventKind::Error, info_.name + ": " + e.what());
+        }
+    }
+
+    const AlgorithmInfo& info_;
+    std::unique_ptr<Algorithm> algorithm_;
+};
+
+} // namespace
+
+std::unique_ptr<Runner> make_local_runner(const AlgorithmInfo& info, const Params& params) {
+    return std::make_unique<LocalRunner>(info, params);
+}
+
+} // namespace slamfuse::run

@@ -1,0 +1,81 @@
+#include "run/protocol.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace slamfuse::run {
+
+namespace {
+
+stream::StreamInfo base_info(const std::string& source, const std::string& role) {
+    stream::StreamInfo info;
+    info.dataset = "slamfuse-adapter";
+    info.source = source;
+    info.extra[kProtocolKey] = std::to_string(kProtocolVersion);
+    info.extra[kRoleKey] = role;
+    return info;
+}
+
+void check_version(const stream::StreamInfo& info, const std::string& peer, const std::string& role) {
+    const auto it = info.extra.find(kProtocolKey);
+    if (it == info.extra.end())
+        throw std::runtime_error(peer + " does not speak the slamfuse adapter protocol (no '" +
+                                 std::string(kProtocolKey) + "' in its stream info)");
+    if (it->second != std::to_string(kProtocolVersion))
+        throw std::runtime_error(peer + " speaks adapter protocol version " + it->second +
+                                 ", this build speaks " + std::to_string(kProtocolVersion));
+    const auto r = info.extra.find(kRoleKey);
+    if (r == info.extra.end() || r->second != role)
+        throw std::runtime_error(peer + " is not a slamfuse " + role + " (it answered as '" +
+                                 (r == info.extra.end() ? std::string("nothing") : r->second) + "')");
+}
+
+} // namespace
+
+stream::StreamInfo encode_request(const Request& request) {
+    stream::StreamInfo info = base_info("slam-run", "driver");
+    if (!request.algorithm.empty()) info.extra[kAlgorithmKey] = request.algorithm;
+    for (const auto& [key, value] : request.params)
+        info.extra[kParamPrefix + key] = value;
+    return info;
+}
+
+stream::StreamInfo encode_hello(const Hello& hello) {
+    stream::StreamInfo info = base_info("slam-adapter", "adapter");
+    info.extra[kAlgorithmKey] = hello.algorithm;
+    std::string kinds;
+    for (stream::SensorKind kind : hello.consumes)
+        kinds += (kinds.empty() ? "" : ",") + stream::to_string(kind);
+    info.extra[kConsumesKey] = kinds;
+    return info;
+}
+
+Request decode_request(const stream::StreamInfo& info) {
+    check_version(info, "slam-run", "driver");
+    Request request;
+    if (const auto it = info.extra.find(kAlgorithmKey); it != info.extra.end())
+        request.algorithm = it->second;
+    const std::string prefix = kParamPrefix;
+    for (const auto& [key, value] : info.extra)
+        if (key.starts_with(prefix)) request.params[key.substr(prefix.size())] = value;
+    return request;
+}
+
+Hello decode_hello(const stream::StreamInfo& info) {
+    check_version(info, "the adapter", "adapter");
+    Hello hello;
+    if (const auto it = info.extra.find(kAlgorithmKey); it != info.extra.end()) hello.algorithm = it->second;
+    if (const auto it = info.extra.find(kConsumesKey); it != info.extra.end()) {
+        std::istringstream kinds(it->second);
+        for (std::string kind; std::getline(kinds, kind, ',');) {
+            try {
+                hello.consumes.push_back(stream::sensor_kind_from_string(kind));
+            } catch (const std::invalid_argument&) {
+                throw std::runtime_error("the adapter wants an unknown sensor kind '" + kind + "'");
+            }
+        }
+    }
+    return hello;
+}
+
+} // namespace slamfuse::run

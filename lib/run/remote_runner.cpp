@@ -1,0 +1,278 @@
+#include "run/remote_runner.hpp"
+
+#include "cli/cli.hpp"
+#include "run/clock.hpp"
+#include "run/process.hpp"
+#include "run/protocol.hpp"
+#include "stream/error.hpp"
+#include "stream/writer.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace slamfuse::run {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A record of the adapter's answer, copied out of the reader's buffer.
+struct Message {
+    stream::RecordHeader header{};
+    std::vector<std::byte> payload;
+    template <class T> T decode() const {
+        stream::Record record;
+        record.header = header;
+        record.payload = payload;
+        return stream::decode<T>(record);
+    }
+};
+
+/// What the reader thread hands over: a message, or the end of the adapter's output.
+struct Inbox {
+    std::mutex mutex;
+    std::condition_variable ready;
+    std::deque<Message> messages;
+    bool ended = false;
+    bool complete = false; // the adapter's stream ended with its end record
+    std::string error;     // why its output was unreadable
+};
+
+class RemoteRunner final : public Runner {
+  public:
+    explicit RemoteRunner(const RemoteOptions& options)
+        : options_(options), child_(options.command), writer_(child_.stdin_fd(), {.payload_crc = false}) {
+        reader_ = std::thread([this] { read_replies(); });
+        watchdog_ = std::thread([this] { watch(); });
+        handshake();
+    }
+
+    ~RemoteRunner() override {
+        {
+            std::lock_guard lock(watch_mutex_);
+            stopping_ = true;
+        }
+        watch_cv_.notify_all();
+        child_.kill(); // its pipes close, so the reader thread ends
+        reader_.join();
+        watchdog_.join();
+    }
+
+    const std::string& name() const override { return hello_.algorithm; }
+    bool consumes(stream::SensorKind kind) const override {
+        return std::find(hello_.consumes.begin(), hello_.consumes.end(), kind) != hello_.consumes.end();
+    }
+
+    void begin(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
+        send([&] {
+            for (const auto& [id, sensor] : sensors)
+                writer_.write(sensor);
+        });
+    }
+
+    Step process(const stream::Record& record) override {
+        frame_ = record.header.frame_id;
+        const std::int64_t t0 = wall_now_ns();
+        arm();
+        send([&] { writer_.forward(record); });
+        Step step;
+        for (;;) {
+            const std::optional<Message> m = next();
+            if (!m) fail("while processing frame " + std::to_string(frame_));
+            switch (static_cast<stream::RecordType>(m->header.type)) {
+            case stream::RecordType::EstimatedPose:
+                step.output.pose = m->decode<stream::PoseRecord>().pose;
+                break;
+            case stream::RecordType::Event:
+                step.output.events.push_back(m->decode<stream::Event>());
+                break;
+            case stream::RecordType::Timing: {
+                disarm();
+                step.timing = m->decode<stream::Timing>();
+                step.timing.transport_ns =
+                    std::max<std::int64_t>(0, wall_now_ns() - t0 - step.timing.wall_ns);
+                return step;
+            }
+            default:
+                break; // sensor descriptions, provenance: nothing to do
+            }
+        }
+    }
+
+    std::vector<FinalPose> finish() override {
+        frame_ = stream::kNoFrame;
+        arm();
+        send([&] { writer_.finish(); });
+        child_.close_stdin();
+        std::vector<FinalPose> poses;
+        while (const std::optional<Message> m = next()) {
+            if (m->header.type == static_cast<std::uint32_t>(stream::RecordType::EstimatedPose)) {
+                const auto pose = m->decode<stream::PoseRecord>();
+                poses.push_back({m->header.frame_id, m->header.stamp_ns, pose.pose});
+            } else if (m->header.type == static_cast<std::uint32_t>(stream::RecordType::Event)) {
+                last_error_ = m->decode<stream::Event>().message;
+            }
+        }
+        disarm();
+        const bool complete = inbox_.complete;
+        const std::string exit = child_.describe_exit();
+        if (!complete || exit != "exited with status 0") fail("at the end of the run");
+        return poses;
+    }
+
+  private:
+    void handshake() {
+        arm(60.0);
+        try {
+            writer_.write(encode_request({options_.algorithm, options_.params}));
+            writer_.flush();
+        } catch (const std::exception&) {
+            // The adapter may already have gone; its output (or its absence) says why.
+        }
+        std::optional<Message> first = next();
+        while (first && first->header.type == static_cast<std::uint32_t>(stream::RecordType::Provenance))
+            first = next();
+        disarm();
+        if (!first || first->header.type != static_cast<std::uint32_t>(stream::RecordType::StreamInfo)) {
+            std::string why = inbox_.error.empty() ? "it " + child_.describe_exit() : inbox_.error;
+            if (timed_out_) why = "it did not answer within 60 s";
+            if (!last_error_.empty()) why = last_error_;
+            throw cli::Failure("adapter " + options_.label + " did not start: " + why, kCannotStart);
+        }
+        try {
+            hello_ = decode_hello(first->decode<stream::StreamInfo>());
+        } catch (const std::exception& e) {
+            throw cli::Failure(std::string("adapter ") + options_.label + ": " + e.what(), kCannotStart);
+        }
+        // Then its estimate sensor (ready), or an error event (it refused the algorithm or parameters).
+        arm(60.0);
+        const std::optional<Message> ready = next();
+        disarm();
+        if (ready && ready->header.type == static_cast<std::uint32_t>(stream::RecordType::SensorInfo)) return;
+        if (!last_error_.empty()) throw cli::Failure(last_error_, cli::kUsage);
+        throw cli::Failure("adapter " + options_.label + " did not start: it " + child_.describe_exit(),
+                           kCannotStart);
+    }
+
+    template <class F> void send(F&& f) {
+        try {
+            f();
+            writer_.flush();
+        } catch (const std::exception&) {
+            fail("while sending frame " + std::to_string(frame_)); // it stopped reading: it is gone
+        }
+    }
+
+    /// The next message, or nothing once the adapter's output has ended.
+    std::optional<Message> next() {
+        std::unique_lock lock(inbox_.mutex);
+        inbox_.ready.wait(lock, [&] { return !inbox_.messages.empty() || inbox_.ended; });
+        if (inbox_.messages.empty()) return std::nullopt;
+        Message m = std::move(inbox_.messages.front());
+        inbox_.messages.pop_front();
+        if (m.header.type == static_cast<std::uint32_t>(stream::RecordType::Event)) {
+            const auto event = m.decode<stream::Event>();
+            if (event.kind == stream::EventKind::Error) last_error_ = event.message;
+        }
+        return m;
+    }
+
+    [[noreturn]] void fail(const std::string& when) {
+        child_.kill();
+        disarm();
+        std::string why;
+        stream::EventKind kind = last_error_.empty() ? stream::EventKind::Crashed : stream::EventKind::Error;
+        if (timed_out_) {
+            kind = stream::EventKind::Timeout;
+            why = "no answer within " + std::to_string(options_.frame_timeout_s) + " s; adapter killed";
+        } else {
+            why = "adapter " + child_.describe_exit();
+            if (!last_error_.empty())
+                why += ": " + last_error_;
+            else if (!inbox_.error.empty())
+                why += " (its output: " + inbox_.error + ")";
+        }
+        throw AlgorithmFailure(kind, why + " " + when);
+    }
+
+    void read_replies() {
+        std::string error;
+        bool complete = false;
+        try {
+            stream::Reader reader(child_.stdout_fd(), {.allow_mmap = false});
+            while (const stream::Record* r = reader.next()) {
+                Message m{r->header, {r->payload.begin(), r->payload.end()}};
+                std::lock_guard lock(inbox_.mutex);
+                inbox_.messages.push_back(std::move(m));
+                inbox_.ready.notify_one();
+            }
+            complete = true;
+        } catch (const std::exception& e) {
+            error = e.what();
+        }
+        std::lock_guard lock(inbox_.mutex);
+        inbox_.ended = true;
+        inbox_.complete = complete;
+        inbox_.error = error;
+        inbox_.ready.notify_one();
+    }
+
+    void arm(double seconds = -1) {
+        if (seconds < 0) seconds = options_.frame_timeout_s;
+        if (seconds <= 0) return;
+        std::lock_guard lock(watch_mutex_);
+        deadline_ = Clock::now() +
+                    std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+        watch_cv_.notify_all();
+    }
+    void disarm() {
+        std::lock_guard lock(watch_mutex_);
+        deadline_.reset();
+        watch_cv_.notify_all();
+    }
+    void watch() {
+        std::unique_lock lock(watch_mutex_);
+        while (!stopping_) {
+            if (!deadline_) {
+                watch_cv_.wait(lock);
+            } else if (watch_cv_.wait_until(lock, *deadline_) == std::cv_status::timeout && deadline_ &&
+                       Clock::now() >= *deadline_) {
+                timed_out_ = true;
+                deadline_.reset();
+                child_.kill();
+            }
+        }
+    }
+
+    RemoteOptions options_;
+    ChildProcess child_;
+    stream::Writer writer_;
+    Hello hello_;
+    Inbox inbox_;
+    std::thread reader_, watchdog_;
+    std::mutex watch_mutex_;
+    std::condition_variable watch_cv_;
+    std::optional<Clock::time_point> deadline_;
+    bool stopping_ = false;
+    std::atomic<bool> timed_out_{false};
+    std::uint64_t frame_ = stream::kNoFrame;
+    std::string last_error_;
+};
+
+} // namespace
+
+std::unique_ptr<Runner> make_remote_runner(const RemoteOptions& options) {
+    try {
+        return std::make_unique<RemoteRunner>(options);
+    } catch (const std::system_error& e) {
+        throw cli::Failure("adapter " + options.label + " cannot run: " + e.what(), kCannotStart);
+    }
+}
+
+} // namespace slamfuse::run

@@ -1,0 +1,26 @@
+#pragma once
+// An algorithm in a child process that speaks the adapter protocol (docs/adapter-protocol.md): a local
+// program (--exec) or `docker exec -i` into a container. A reader thread drains the adapter's output
+// while this thread writes to it, so no frame size can deadlock the pipes; a watchdog kills an adapter
+// that does not answer a frame within the timeout.
+#include "run/runner.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace slamfuse::run {
+
+struct RemoteOptions {
+    std::vector<std::string> command;          // argv of the adapter (e.g. docker exec -i NAME slam-adapter)
+    std::string algorithm;                     // asked of the adapter; empty: the adapter's own
+    std::map<std::string, std::string> params; // passed through; the adapter checks them
+    double frame_timeout_s = 0;                // 0: wait forever (the handshake waits at most 60 s)
+    std::string label;                         // how messages name the adapter
+};
+
+/// Starts the adapter and completes the handshake. Throws cli::Failure(kCannotStart) with a clear
+/// message when the program cannot run, is not an adapter, or speaks another protocol version.
+std::unique_ptr<Runner> make_remote_runner(const RemoteOptions& options);
+
+} // namespace slamfuse::run

@@ -1,0 +1,129 @@
+// slam-run: drives one SLAM algorithm over a stream (built in, a local adapter process, or an adapter in a
+// container) and appends its estimate, events and per-frame timings.
+#include "cli/options.hpp"
+#include "run/docker.hpp"
+#include "run/drive.hpp"
+#include "run/params.hpp"
+#include "run/process.hpp"
+#include "run/remote_runner.hpp"
+#include "stream/stage.hpp"
+
+#include <cstdio>
+#include <optional>
+
+using namespace slamfuse;
+
+namespace {
+
+struct Options {
+    std::string algorithm;
+    bool list = false;
+    std::vector<std::string> params;
+    std::string config;
+    std::string exec, container, image;
+    std::vector<std::string> mounts;
+    double frame_timeout = 0;
+    run::DriveConfig drive;
+};
+
+std::string join(const std::vector<std::string>& words) {
+    std::string s;
+    for (const std::string& w : words)
+        s += (s.empty() ? "" : " ") + w;
+    return s;
+}
+
+int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& io) {
+    if (o.list) {
+        std::fputs(run::describe_algorithms().c_str(), stdout);
+        return cli::kOk;
+    }
+    const bool external = !o.exec.empty() || !o.container.empty() || !o.image.empty();
+    if (o.algorithm.empty() && !external)
+        throw cli::UsageError("name an algorithm (see --list), or give --exec");
+    if (!o.container.empty() && !o.image.empty())
+        throw cli::UsageError("--container and --image exclude each other");
+    if (!o.mounts.empty() && o.image.empty()) throw cli::UsageError("--mount needs --image");
+    std::map<std::string, std::string> given =
+        o.config.empty() ? std::map<std::string, std::string>{} : run::load_config(o.config);
+    for (const auto& [key, value] : run::parse_assignments(o.params))
+        given[key] = value;
+    run::DriveConfig drive = o.drive;
+    drive.params = given;
+
+    run::RunnerFactory make;
+    std::optional<run::RunContainer> container; // removed when this function ends, however it ends
+    if (!external) {
+        const run::AlgorithmInfo& info = run::require_algorithm(o.algorithm);
+        const run::Params params = run::resolve_params(info.params, given, info.name);
+        make = [&info, params] { return run::make_local_runner(info, params); };
+    } else {
+        run::RemoteOptions remote;
+        try {
+            remote.command = run::split_command(o.exec.empty() ? "slam-adapter" : o.exec);
+        } catch (const std::invalid_argument& e) {
+            throw cli::UsageError(std::string("--exec: ") + e.what());
+        }
+        if (remote.command.empty()) throw cli::UsageError("--exec: empty command");
+        remote.label = "'" + join(remote.command) + "'";
+        if (!o.container.empty()) {
+            run::check_container(o.container);
+            remote.command = run::exec_command(o.container, remote.command);
+            remote.label += " in container '" + o.container + "'";
+        } else if (!o.image.empty()) {
+            container.emplace(o.image, o.mounts);
+            remote.command = run::exec_command(container->name(), remote.command);
+            remote.label += " in a container of image '" + o.image + "'";
+        }
+        remote.algorithm = o.algorithm;
+        remote.params = given;
+        remote.frame_timeout_s = o.frame_timeout;
+        make = [remote] { return run::make_remote_runner(remote); };
+    }
+
+    stream::Reader reader(cli::open_input(io.input, io.force));
+    stream::Writer writer(cli::open_output(io.output, io.force));
+    stream::StageOutput output(writer, cli::provenance(argc, argv));
+    const run::DriveSummary summary = run::drive(reader, output, make, drive);
+    if (summary.failures > 0)
+        throw cli::Failure("the algorithm failed " + std::to_string(summary.failures) + " time(s) (" +
+                               std::to_string(summary.restarts) + " restart(s)); first: " +
+                               summary.first_failure + "; the output stream is complete",
+                           run::kAlgorithmFailed);
+    return cli::kOk;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return cli::run("slam-run", [&]() -> int {
+        auto app_ptr =
+            cli::make_app("Run one SLAM algorithm over a stream; append its poses, events and timings.");
+        CLI::App& app = *app_ptr;
+        Options o;
+        cli::StreamOptions io;
+        app.add_option("ALGO", o.algorithm,
+                       "built-in algorithm (see --list), or the one to ask an adapter for");
+        app.add_flag("--list", o.list, "print every built-in algorithm with its sensors and parameters");
+        app.add_option("--param", o.params, "algorithm parameter KEY=VALUE (repeatable; wins over --config)");
+        app.add_option("--config", o.config, "JSON object of algorithm parameters");
+        app.add_option("--exec", o.exec,
+                       "run the algorithm in an adapter process 'CMD ARGS' (docs/adapter-protocol.md)");
+        app.add_option("--container", o.container,
+                       "run the adapter in this running container (docker exec -i)");
+        app.add_option("--image", o.image, "create a container of this image for the run, then remove it");
+        app.add_option("--mount", o.mounts, "HOST:CONTAINER[:ro] bind mount for --image (repeatable)");
+        app.add_option("--frame-timeout", o.frame_timeout,
+                       "seconds an external algorithm may take on one frame")
+            ->check(CLI::NonNegativeNumber);
+        app.add_flag("--restart-on-failure", o.drive.restart_on_failure,
+                     "after a crash or timeout, start the algorithm again at the next frame");
+        app.add_option("--from-frame", o.drive.from_frame, "give the algorithm frames from this id on");
+        app.add_option("--max-frames", o.drive.max_frames, "give the algorithm at most this many frames");
+        cli::add_input(app, io);
+        cli::add_output(app, io);
+        int code = 0;
+        if (!cli::parse(app, argc, argv, code)) return code;
+        return run_tool(argc, argv, o, io);
+    });
+}
