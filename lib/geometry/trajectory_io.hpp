@@ -38,7 +38,8 @@ struct ReadOptions {
 /// Detects the format from the first data line: commas = EuRoC CSV, 8 columns = TUM, 12 = KITTI.
 TrajectoryFormat detect_format(std::string_view text, const std::string& name);
 
-/// Reads a trajectory file. Checks: numbers parse, column counts, stamps strictly increasing,
+/// Reads a trajectory file. Checks: numbers parse, column counts, stamps increasing (a pose with the
+/// same stamp as the one before is dropped with a warning: the first one counts),
 /// quaternions of norm 1 (within 1e-3 normalised silently, within 0.1 normalised with a warning,
 /// else an error), a times file with one stamp per pose.
 Trajectory read_trajectory(const std::string& path, const ReadOptions& options = {});

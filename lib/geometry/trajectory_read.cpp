@@ -269,9 +269,13 @@ Trajectory parse_trajectory(std::string_view text, const std::string& name, cons
                 fail(name, number, "timestamp out of range");
             const std::int64_t ns = static_cast<std::int64_t>(scaled);
             if (!traj.stamps_ns.empty()) {
-                if (ns == traj.stamps_ns.back())
-                    fail(name, number,
-                         "duplicate timestamp (same as line " + std::to_string(previous_line) + ")");
+                if (ns == traj.stamps_ns.back()) { // kept: the first pose at a stamp (as evo's nearest match)
+                    if (options.warnings)
+                        options.warnings->push_back(name + ":" + std::to_string(number) +
+                                                    ": duplicate timestamp (same as line " +
+                                                    std::to_string(previous_line) + "): pose dropped");
+                    return;
+                }
                 if (ns < traj.stamps_ns.back())
                     fail(name, number,
                          "timestamp earlier than on line " + std::to_string(previous_line) + " (unsorted)");

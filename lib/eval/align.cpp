@@ -1,0 +1,95 @@
+#include "eval/align.hpp"
+
+#include <Eigen/SVD>
+#include <stdexcept>
+
+namespace slamfuse::eval {
+
+using geometry::Pose3;
+using geometry::Sim3;
+
+std::string to_string(Alignment a) {
+    switch (a) {
+    case Alignment::None:
+        return "none";
+    case Alignment::Origin:
+        return "origin";
+    case Alignment::Se3:
+        return "se3";
+    case Alignment::Sim3:
+        return "sim3";
+    case Alignment::Scale:
+        return "scale";
+    }
+    return "?";
+}
+
+Alignment alignment_from_string(const std::string& name) {
+    for (auto a : {Alignment::None, Alignment::Origin, Alignment::Se3, Alignment::Sim3, Alignment::Scale})
+        if (to_string(a) == name) return a;
+    throw std::invalid_argument("unknown alignment '" + name + "' (se3, sim3, scale, origin, none)");
+}
+
+Sim3 umeyama(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+             bool with_scale) {
+    const std::size_t n = src.size();
+    if (n < 3 || dst.size() != n)
+        throw std::runtime_error("too few pairs for an alignment: " + std::to_string(n) + " (need 3)");
+    Eigen::Vector3d mu_s = Eigen::Vector3d::Zero(), mu_d = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+        mu_s += src[i], mu_d += dst[i];
+    mu_s /= static_cast<double>(n);
+    mu_d /= static_cast<double>(n);
+    Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();
+    double var_s = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d a = src[i] - mu_s, b = dst[i] - mu_d;
+        sigma += b * a.transpose();
+        var_s += a.squaredNorm();
+    }
+    sigma /= static_cast<double>(n);
+    var_s /= static_cast<double>(n);
+    if (!(var_s > 0)) throw std::runtime_error("cannot align: all estimated positions are the same");
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(sigma, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector3d d = svd.singularValues();
+    if (d(1) <= 1e-12 * std::max(1.0, d(0)))
+        throw std::runtime_error("cannot align: the positions are degenerate (all on one line)");
+    Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
+    if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0) W(2, 2) = -1;
+    Sim3 S;
+    S.rotation = svd.matrixU() * W * svd.matrixV().transpose();
+    S.scale = with_scale ? (d.asDiagonal() * W).trace() / var_s : 1.0;
+    S.translation = mu_d - S.scale * S.rotation * mu_s;
+    return S;
+}
+
+Sim3 alignment(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, const AlignOptions& options) {
+    if (gt.empty()) throw std::runtime_error("no pairs to align");
+    std::size_t n = est.size();
+    if (options.first_n > 0) n = std::min<std::size_t>(n, static_cast<std::size_t>(options.first_n));
+    Sim3 S;
+    switch (options.method) {
+    case Alignment::None:
+        return S;
+    case Alignment::Origin: {
+        const Pose3 T = gt[0] * est[0].inverse();
+        S.rotation = T.linear();
+        S.translation = T.translation();
+        return S;
+    }
+    case Alignment::Se3:
+    case Alignment::Sim3:
+    case Alignment::Scale: {
+        std::vector<Eigen::Vector3d> src(n), dst(n);
+        for (std::size_t i = 0; i < n; ++i)
+            src[i] = est[i].translation(), dst[i] = gt[i].translation();
+        const Sim3 U = umeyama(src, dst, options.method != Alignment::Se3);
+        if (options.method != Alignment::Scale) return U;
+        S.scale = U.scale;
+        return S;
+    }
+    }
+    return S;
+}
+
+} // namespace slamfuse::eval

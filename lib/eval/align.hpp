@@ -1,0 +1,37 @@
+#pragma once
+// Aligning an estimated trajectory to the ground truth before APE.
+#include "geometry/se3.hpp"
+
+#include <string>
+#include <vector>
+
+namespace slamfuse::eval {
+
+enum class Alignment {
+    None,   // as estimated
+    Origin, // the first estimate moved onto the first ground-truth pose: S = G_0 E_0^-1
+    Se3,    // Umeyama rotation and translation on positions
+    Sim3,   // Umeyama rotation, translation and scale (monocular)
+    Scale,  // only Umeyama's scale, applied about the origin (evo --correct_scale without -a)
+};
+std::string to_string(Alignment a);
+Alignment alignment_from_string(const std::string& name); // throws std::invalid_argument
+
+struct AlignOptions {
+    Alignment method = Alignment::Se3;
+    long first_n = -1; // use only the first N pairs to estimate the alignment (-1: all)
+};
+
+/// Umeyama (1991): the least-squares S minimising sum |dst_i - (s R src_i + t)|^2.
+///   mu = means, Sigma = 1/n sum (dst_i - mu_d)(src_i - mu_s)^T = U D V^T,
+///   W = diag(1, 1, det(U) det(V)), R = U W V^T, s = tr(D W) / sigma_s^2, t = mu_d - s R mu_s,
+///   sigma_s^2 = 1/n sum |src_i - mu_s|^2. Positions are centred first, so large coordinates
+///   (UTM, 5e6 m) lose no precision. Throws std::runtime_error on fewer than 3 points or a degenerate set.
+geometry::Sim3 umeyama(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+                       bool with_scale);
+
+/// The transform to apply to the estimates (geometry::apply) for the chosen method.
+geometry::Sim3 alignment(const std::vector<geometry::Pose3>& gt, const std::vector<geometry::Pose3>& est,
+                         const AlignOptions& options);
+
+} // namespace slamfuse::eval

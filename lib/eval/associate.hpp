@@ -1,0 +1,42 @@
+#pragma once
+// Pairing estimated poses with ground-truth poses by time (or by index when there is no time).
+#include "geometry/trajectory.hpp"
+
+#include <string>
+
+namespace slamfuse::eval {
+
+enum class Association {
+    Nearest,     // evo: each stamp of the shorter trajectory takes the nearest stamp of the longer, if
+                 // |dt| <= max_dt (not one-to-one; ties go to the earlier stamp)
+    Greedy,      // TUM associate.py: all candidates with |dt| < max_dt, taken by increasing |dt|, one-to-one
+    Interpolate, // ground truth interpolated at each estimate stamp (linear position, slerp rotation),
+                 // when both bracketing ground-truth stamps are within max_dt of it (or one equals it)
+    Index,       // pose i with pose i (trajectories without stamps; both the same length)
+};
+std::string to_string(Association a);
+Association association_from_string(const std::string& name); // throws std::invalid_argument
+
+struct AssociateOptions {
+    Association method = Association::Nearest;
+    double max_dt = 0.01; // seconds
+};
+
+/// Pairs in increasing time: gt.poses[k] belongs with est.poses[k]; est_index[k] is the estimate's
+/// index in the input, stamp_ns[k] its stamp (empty for Index).
+struct Matched {
+    std::vector<geometry::Pose3> gt, est;
+    std::vector<std::size_t> est_index;
+    std::vector<std::int64_t> stamp_ns;
+    std::size_t size() const { return est.size(); }
+};
+
+/// Throws std::runtime_error when a trajectory has no stamps but the other has (or lengths differ for
+/// Index). Chooses Index automatically when neither has stamps.
+Matched associate(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                  const AssociateOptions& options);
+
+/// Pose at `t` between a (at ta) and b (at tb): position lerp, rotation slerp.
+geometry::Pose3 interpolate(const geometry::Pose3& a, const geometry::Pose3& b, double fraction);
+
+} // namespace slamfuse::eval

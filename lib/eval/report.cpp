@@ -1,0 +1,195 @@
+// JSON, table and CSV output of a Summary.
+#include "eval/summary.hpp"
+#include "geometry/trajectory_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace slamfuse::eval {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json number(double v) {
+    return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
+}
+
+ordered_json stats_json(const Statistics& s) {
+    return {{"rmse", number(s.rmse)},     {"mean", number(s.mean)},
+            {"median", number(s.median)}, {"std", number(s.std)},
+            {"min", number(s.min)},       {"max", number(s.max)},
+            {"sse", number(s.sse)},       {"n", s.n}};
+}
+
+ordered_json trajectory_json(const TrajectoryResult& r, ordered_json& j) {
+    j["pairs"] = r.matched.size();
+    j["association"] = to_string(r.association);
+    ordered_json rot = ordered_json::array();
+    for (int i = 0; i < 3; ++i)
+        rot.push_back({r.alignment.rotation(i, 0), r.alignment.rotation(i, 1), r.alignment.rotation(i, 2)});
+    j["alignment"] = {
+        {"method", to_string(r.alignment_method)},
+        {"scale", r.alignment.scale},
+        {"rotation", rot},
+        {"translation",
+         {r.alignment.translation.x(), r.alignment.translation.y(), r.alignment.translation.z()}}};
+    j["ape"] = {{"trans", stats_json(r.ape_trans)},
+                {"rot_deg", stats_json(r.ape_rot)},
+                {"full", stats_json(r.ape_full)}};
+    j["rpe"] = {{"pairs", r.rpe_pairs.size()},
+                {"trans", stats_json(r.rpe_trans)},
+                {"rot_deg", stats_json(r.rpe_rot)}};
+    if (r.kitti) {
+        ordered_json per = ordered_json::array();
+        for (const auto& l : r.kitti->per_length)
+            per.push_back({{"length_m", l.length},
+                           {"segments", l.segments},
+                           {"t_err_pct", number(l.t_err_pct)},
+                           {"r_err_deg_per_100m", number(l.r_err_deg_per_100m)}});
+        j["kitti"] = {{"segments", r.kitti->segments},
+                      {"t_err_pct", number(r.kitti->t_err_pct)},
+                      {"r_err_deg_per_100m", number(r.kitti->r_err_deg_per_100m)},
+                      {"per_length", per}};
+    }
+    return j;
+}
+
+std::string fmt(double v, const char* f = "%.6f") {
+    if (!std::isfinite(v)) return "-";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+void stats_row(std::ostringstream& o, const std::string& name, const Statistics& s) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%-22s %10s %10s %10s %10s %10s %10s %7zu\n", name.c_str(),
+                  fmt(s.rmse).c_str(), fmt(s.mean).c_str(), fmt(s.median).c_str(), fmt(s.std).c_str(),
+                  fmt(s.min).c_str(), fmt(s.max).c_str(), s.n);
+    o << buf;
+}
+
+} // namespace
+
+std::string to_json(const Summary& s) {
+    ordered_json j;
+    j["schema"] = "slamfuse.eval/1";
+    j["mode"] = s.mode;
+    if (!s.gt_source.empty()) j["gt"] = s.gt_source;
+    if (!s.est_source.empty()) j["est"] = s.est_source;
+    if (s.trajectory) trajectory_json(*s.trajectory, j);
+    if (s.timing)
+        j["timing"] = {{"frames", s.timing->frames},
+                       {"compute_ms",
+                        {{"mean", number(s.timing->mean_ms)},
+                         {"median", number(s.timing->median_ms)},
+                         {"p95", number(s.timing->p95_ms)},
+                         {"max", number(s.timing->max_ms)}}},
+                       {"fps", number(s.timing->fps)},
+                       {"total_s", number(s.timing->total_s)}};
+    if (s.peak_rss_mb) j["memory"] = {{"peak_rss_mb", number(*s.peak_rss_mb)}};
+    if (!s.input_metrics.empty()) {
+        ordered_json im = ordered_json::object();
+        for (const auto& [name, st] : s.input_metrics)
+            im[name] = stats_json(st);
+        j["input_metrics"] = im;
+    }
+    if (!s.events.empty()) {
+        ordered_json ev = ordered_json::array();
+        for (const auto& e : s.events)
+            ev.push_back({{"frame", e.frame},
+                          {"time", geometry::format_seconds(e.stamp_ns)},
+                          {"kind", e.kind},
+                          {"message", e.message}});
+        j["events"] = ev;
+    }
+    j["failure"] = {{"failed", s.failure.failed},
+                    {"reason", s.failure.reason},
+                    {"first_frame",
+                     s.failure.first_frame ? ordered_json(*s.failure.first_frame) : ordered_json(nullptr)}};
+    if (s.stream) {
+        ordered_json st = {{"records", s.stream->records},
+                           {"complete", s.stream->complete},
+                           {"by_type", s.stream->by_type},
+                           {"sensors", s.stream->sensors}};
+        j["stream"] = st;
+    }
+    j["warnings"] = s.warnings;
+    return j.dump(2) + "\n";
+}
+
+std::string to_table(const Summary& s) {
+    std::ostringstream o;
+    if (!s.gt_source.empty()) o << "ground truth  " << s.gt_source << "\n";
+    if (!s.est_source.empty()) o << "estimate      " << s.est_source << "\n";
+    if (s.trajectory) {
+        const TrajectoryResult& r = *s.trajectory;
+        o << "pairs         " << r.matched.size() << " (" << to_string(r.association) << ")\n";
+        o << "alignment     " << to_string(r.alignment_method) << ", scale " << fmt(r.alignment.scale, "%.6g")
+          << "\n\n";
+        char head[256];
+        std::snprintf(head, sizeof head, "%-22s %10s %10s %10s %10s %10s %10s %7s\n", "metric", "rmse",
+                      "mean", "median", "std", "min", "max", "n");
+        o << head;
+        stats_row(o, "APE trans (m)", r.ape_trans);
+        stats_row(o, "APE rot (deg)", r.ape_rot);
+        stats_row(o, "RPE trans (m)", r.rpe_trans);
+        stats_row(o, "RPE rot (deg)", r.rpe_rot);
+        if (r.kitti) {
+            o << "\nKITTI segments " << r.kitti->segments << ": t_err " << fmt(r.kitti->t_err_pct, "%.4f")
+              << " %, r_err " << fmt(r.kitti->r_err_deg_per_100m, "%.4f") << " deg/100m\n";
+            for (const auto& l : r.kitti->per_length)
+                o << "  " << fmt(l.length, "%4.0f") << " m  " << l.segments << " segments  t "
+                  << fmt(l.t_err_pct, "%.4f") << " %  r " << fmt(l.r_err_deg_per_100m, "%.4f")
+                  << " deg/100m\n";
+        }
+    }
+    if (s.timing)
+        o << "\ncompute       " << s.timing->frames << " frames, mean " << fmt(s.timing->mean_ms, "%.3f")
+          << " ms, median " << fmt(s.timing->median_ms, "%.3f") << " ms, p95 "
+          << fmt(s.timing->p95_ms, "%.3f") << " ms, max " << fmt(s.timing->max_ms, "%.3f") << " ms, "
+          << fmt(s.timing->fps, "%.1f") << " frames/s, total " << fmt(s.timing->total_s, "%.3f") << " s\n";
+    if (s.peak_rss_mb) o << "memory        peak RSS " << fmt(*s.peak_rss_mb, "%.1f") << " MB\n";
+    if (!s.input_metrics.empty()) {
+        o << "\n";
+        for (const auto& [name, st] : s.input_metrics)
+            stats_row(o, "input " + name, st);
+    }
+    o << "\nfailure       " << (s.failure.failed ? "FAILED: " + s.failure.reason : std::string("no")) << "\n";
+    return o.str();
+}
+
+void write_frames_csv(const std::string& path, const std::vector<FrameRow>& rows) {
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw std::runtime_error(path + ": cannot create");
+    std::set<std::string> names;
+    for (const auto& r : rows)
+        for (const auto& [k, v] : r.inputs)
+            names.insert(k);
+    const auto cell = [](double v) { return std::isfinite(v) ? fmt(v, "%.9g") : std::string(); };
+    out << "time,frame,ape,rpe";
+    for (const auto& n : names)
+        out << ',' << n;
+    out << ",perturbation,compute_ms\n";
+    for (const auto& r : rows) {
+        out << geometry::format_seconds(r.stamp_ns) << ',' << r.frame << ',' << cell(r.ape) << ','
+            << cell(r.rpe);
+        for (const auto& n : names) {
+            const auto it = r.inputs.find(n);
+            out << ',' << (it == r.inputs.end() ? std::string() : cell(it->second));
+        }
+        std::string p = r.perturbation;
+        for (char& c : p)
+            if (c == ',' || c == '"' || c == '\n') c = ' ';
+        out << ',' << p << ',' << cell(r.compute_ms) << '\n';
+    }
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+} // namespace slamfuse::eval

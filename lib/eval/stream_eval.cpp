@@ -1,0 +1,204 @@
+#include "eval/stream_eval.hpp"
+
+#include "eval/input_metrics.hpp"
+#include "geometry/trajectory_io.hpp"
+#include "stream/reader.hpp"
+#include "stream/stage.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace slamfuse::eval {
+
+namespace {
+
+/// Everything gathered per frame while reading.
+struct FrameData {
+    std::map<std::string, double> inputs;
+    std::string perturbation;
+    double compute_ms = kNaN;
+};
+
+struct Collected {
+    geometry::Trajectory gt, est, est_final;
+    std::vector<std::uint64_t> gt_frames, est_frames, est_final_frames;
+    std::map<std::uint64_t, FrameData> frames;
+    std::map<std::string, std::vector<double>> input_values;
+    std::vector<double> compute_ms;
+    std::int64_t peak_rss = -1;
+    std::vector<EventSeen> events;
+    int gt_sensor = -1;
+    int first_camera = -1;
+};
+
+void add_pose(geometry::Trajectory& t, std::vector<std::uint64_t>& frames, const stream::Record& r) {
+    const auto p = stream::decode<stream::PoseRecord>(r);
+    if (!t.stamps_ns.empty() && r.header.stamp_ns <= t.stamps_ns.back())
+        throw std::runtime_error(
+            std::string(r.type() == stream::RecordType::GroundTruthPose ? "ground-truth" : "estimated") +
+            " pose at byte " + std::to_string(r.offset) + ": stamp " +
+            geometry::format_seconds(r.header.stamp_ns) + " s not after the previous one");
+    t.stamps_ns.push_back(r.header.stamp_ns);
+    t.poses.push_back(geometry::from_stream(p.pose));
+    frames.push_back(r.header.frame_id);
+}
+
+void add_input(Collected& c, std::uint64_t frame, const std::string& name, double v) {
+    c.frames[frame].inputs[name] = v;
+    c.input_values[name].push_back(v);
+}
+
+std::string describe(const stream::Perturbation& p) {
+    std::string s = p.kind + "(";
+    bool first = true;
+    for (const auto& [k, v] : p.params) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s%s=%g", first ? "" : " ", k.c_str(), v);
+        s += buf;
+        first = false;
+    }
+    return s + ")";
+}
+
+void collect(Collected& c, const stream::Reader& reader, const stream::Record& r,
+             const StreamEvalConfig& config) {
+    using stream::RecordType;
+    const std::uint64_t frame = r.header.frame_id;
+    switch (r.type()) {
+    case RecordType::GroundTruthPose:
+        if (c.gt_sensor < 0) c.gt_sensor = r.header.sensor_id;
+        if (r.header.sensor_id == c.gt_sensor) add_pose(c.gt, c.gt_frames, r);
+        break;
+    case RecordType::EstimatedPose: {
+        const auto p = stream::decode<stream::PoseRecord>(r);
+        if (p.flags & stream::kPoseFinal)
+            add_pose(c.est_final, c.est_final_frames, r);
+        else
+            add_pose(c.est, c.est_frames, r);
+        break;
+    }
+    case RecordType::Timing: {
+        const auto t = stream::decode<stream::Timing>(r);
+        const double ms = static_cast<double>(t.wall_ns) / 1e6;
+        c.compute_ms.push_back(ms);
+        c.frames[frame].compute_ms = ms;
+        c.peak_rss = std::max(c.peak_rss, t.peak_rss_bytes);
+        break;
+    }
+    case RecordType::Event: {
+        const auto e = stream::decode<stream::Event>(r);
+        c.events.push_back({frame, r.header.stamp_ns, stream::to_string(e.kind), e.message});
+        break;
+    }
+    case RecordType::Perturbation: {
+        std::string& s = c.frames[frame].perturbation;
+        s += (s.empty() ? "" : ";") + describe(stream::decode<stream::Perturbation>(r));
+        break;
+    }
+    case RecordType::Image: {
+        if (!config.input_metrics) break;
+        const auto image = stream::decode<stream::Image>(r);
+        if (image.format == stream::PixelFormat::Depth16 || image.format == stream::PixelFormat::Depth32F ||
+            image.format == stream::PixelFormat::Mono16)
+            break;
+        if (c.first_camera < 0) c.first_camera = r.header.sensor_id;
+        const std::string prefix =
+            r.header.sensor_id == c.first_camera ? "" : reader.sensor(r.header.sensor_id).name + "_";
+        const ImageMetrics m = image_metrics(image, config.orb_features);
+        add_input(c, frame, prefix + "brightness", m.brightness);
+        add_input(c, frame, prefix + "contrast", m.contrast);
+        add_input(c, frame, prefix + "sharpness", m.sharpness);
+        add_input(c, frame, prefix + "keypoints", m.keypoints);
+        break;
+    }
+    case RecordType::Depth:
+        if (config.input_metrics)
+            add_input(c, frame, "depth_valid_ratio", depth_valid_ratio(stream::decode<stream::Image>(r)));
+        break;
+    case RecordType::PointCloud:
+        if (config.input_metrics) {
+            const CloudMetrics m = cloud_metrics(stream::decode<stream::PointCloud>(r));
+            add_input(c, frame, "lidar_points", m.points);
+            add_input(c, frame, "lidar_mean_range", m.mean_range);
+        }
+        break;
+    default:
+        break;
+    }
+}
+
+} // namespace
+
+Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, stream::StageOutput* emit) {
+    Collected c;
+    c.gt.source = "stream ground truth";
+    c.est.source = c.est_final.source = "stream estimates";
+    StreamSeen seen;
+    std::uint64_t last_frame = 0;
+    while (const stream::Record* r = reader.next()) {
+        if (emit) emit->forward(*r);
+        ++seen.records;
+        ++seen.by_type[stream::type_name(r->header.type)];
+        if (r->header.frame_id != stream::kNoFrame) last_frame = r->header.frame_id;
+        collect(c, reader, *r, config);
+        if (r->type() == stream::RecordType::Event && r->header.frame_id == stream::kNoFrame)
+            c.events.back().frame = last_frame;
+    }
+    for (const auto& [id, s] : reader.sensors())
+        seen.sensors.push_back(std::to_string(id) + " " + s.name + " (" + stream::to_string(s.kind) + ")");
+
+    Summary summary;
+    summary.mode = "stream";
+    summary.stream = seen;
+    const bool use_final = !c.est_final.empty();
+    const geometry::Trajectory& est = use_final ? c.est_final : c.est;
+    const std::vector<std::uint64_t>& est_frames = use_final ? c.est_final_frames : c.est_frames;
+    if (use_final)
+        summary.warnings.push_back("evaluating the " + std::to_string(est.size()) +
+                                   " final (optimised) estimates");
+
+    if (!est.empty() && !c.gt.empty()) {
+        summary.trajectory = evaluate_trajectory(c.gt, est, config.trajectory);
+        summary.frames = frame_rows(*summary.trajectory, est, est_frames);
+        for (auto& w : summary.trajectory->warnings)
+            summary.warnings.push_back(w);
+    } else {
+        summary.warnings.push_back(est.empty()
+                                       ? "the stream has no estimated poses: no trajectory metrics"
+                                       : "the stream has no ground-truth poses: no trajectory metrics");
+        for (std::size_t i = 0; i < est.size(); ++i)
+            summary.frames.push_back({est.stamps_ns[i], est_frames[i], kNaN, kNaN, {}, {}, kNaN});
+    }
+    for (FrameRow& row : summary.frames) {
+        const auto it = c.frames.find(row.frame);
+        if (it == c.frames.end()) continue;
+        row.inputs = it->second.inputs;
+        row.perturbation = it->second.perturbation;
+        row.compute_ms = it->second.compute_ms;
+    }
+    if (!c.compute_ms.empty()) summary.timing = timing_summary(c.compute_ms);
+    if (c.peak_rss >= 0) summary.peak_rss_mb = static_cast<double>(c.peak_rss) / (1024.0 * 1024.0);
+    for (const auto& [name, values] : c.input_values)
+        summary.input_metrics[name] = statistics(values);
+    summary.events = c.events;
+    summary.failure = detect_failure(summary.frames, est.poses, c.events, config.failure);
+
+    if (emit) {
+        for (const FrameRow& row : summary.frames) {
+            stream::Metric m;
+            const auto put = [&](const std::string& k, double v) {
+                if (std::isfinite(v)) m.values.emplace_back(k, v);
+            };
+            put("ape", row.ape);
+            put("rpe", row.rpe);
+            for (const auto& [k, v] : row.inputs)
+                put(k, v);
+            put("compute_ms", row.compute_ms);
+            emit->writer().write(stream::RecordMeta{stream::kNoSensor, row.frame, row.stamp_ns}, m);
+        }
+        emit->finish();
+    }
+    return summary;
+}
+
+} // namespace slamfuse::eval

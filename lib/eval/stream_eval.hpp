@@ -1,0 +1,27 @@
+#pragma once
+// Stream mode: the estimates in a stream against its ground truth, plus run and input metrics.
+#include "eval/summary.hpp"
+
+namespace slamfuse::stream {
+class Reader;
+class StageOutput;
+} // namespace slamfuse::stream
+
+namespace slamfuse::eval {
+
+struct StreamEvalConfig {
+    TrajectoryConfig trajectory;
+    FailureCriteria failure;
+    bool input_metrics = true;
+    int orb_features = 1000;
+};
+
+/// Reads the stream to its end. Ground truth: the poses of the first ground-truth sensor; estimates:
+/// the estimated-pose records (only those flagged final when there are any). Per frame: timing records
+/// (wall time), perturbations, events, and input metrics of images, depth images and point clouds.
+/// With `emit`, every record is forwarded as it is read, and a metric record per estimated frame
+/// (ape, rpe, input metrics, compute_ms) is added before the output is finished. A stream fault
+/// propagates (StreamError) after every good record before it was forwarded.
+Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, stream::StageOutput* emit);
+
+} // namespace slamfuse::eval

@@ -1,0 +1,39 @@
+#pragma once
+// Everything slam-eval computes from a ground-truth and an estimated trajectory.
+#include "eval/align.hpp"
+#include "eval/associate.hpp"
+#include "eval/errors.hpp"
+#include "eval/kitti.hpp"
+#include "eval/stats.hpp"
+
+#include <optional>
+
+namespace slamfuse::eval {
+
+struct TrajectoryConfig {
+    AssociateOptions associate;
+    AlignOptions align;
+    RpeOptions rpe;
+    bool kitti = false;
+};
+
+struct TrajectoryResult {
+    Association association = Association::Nearest; // the one used (Index when there were no stamps)
+    Alignment alignment_method = Alignment::Se3;
+    geometry::Sim3 alignment;
+    Matched matched;      // est poses already aligned
+    PoseErrors ape;       // one per pair
+    IndexPairs rpe_pairs; // indices into matched
+    PoseErrors rpe;       // one per RPE pair
+    Statistics ape_trans, ape_rot, ape_full, rpe_trans, rpe_rot;
+    std::optional<KittiResult> kitti;
+    std::vector<std::string> warnings;
+};
+
+/// Associates, aligns, and computes APE, RPE (pairs chosen on the aligned estimates, as evo) and, when
+/// asked, KITTI segment errors (on the associated pairs). Throws std::runtime_error when nothing pairs
+/// up or there are too few pairs for the alignment or for RPE.
+TrajectoryResult evaluate_trajectory(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                                     const TrajectoryConfig& config);
+
+} // namespace slamfuse::eval
