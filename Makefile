@@ -40,8 +40,8 @@ sanitize:
 
 # libFuzzer on the stream reader for FUZZ_SECONDS (corpus kept in build-fuzz/corpus).
 FUZZ_SECONDS ?= 60
-fuzz: deps
-	cmake -S . -B build-fuzz -DSLAMFUSE_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+fuzz: build
+	cmake -S . -B build-fuzz -DSLAMFUSE_FUZZ=ON -DSLAMFUSE_ONLY=stream -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
 	cmake --build build-fuzz -j $(JOBS) --target fuzz_reader
 	scripts/run-fuzz.sh build-fuzz $(FUZZ_SECONDS)
 

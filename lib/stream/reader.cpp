@@ -22,7 +22,7 @@ constexpr unsigned char kMangledMagic[] = {0x89, 'S', 'L', 'F', '\n', 0x1A, '\n'
 } // namespace
 
 Reader::Reader(int fd, ReaderOptions options)
-    : source_(open_source(fd, options.allow_mmap)), options_(options) {}
+    : source_(open_source(fd, options.allow_mmap, options.block_size)), options_(options) {}
 
 Reader::~Reader() = default;
 
@@ -72,7 +72,7 @@ const Record* Reader::next() {
         throw StreamError("truncated record header: " + std::to_string(got) + " of 64 bytes", at);
 
     RecordHeader h;
-    std::memcpy(&h, source_->data(), sizeof h);
+    source_->copy(&h, sizeof h);
     if (h.header_crc != header_crc(h)) throw StreamError("corrupt record header (CRC mismatch)", at);
     if (h.payload_size > options_.max_payload)
         throw StreamError("record claims a payload of " + std::to_string(h.payload_size) + " bytes, above the cap of " +
@@ -89,6 +89,8 @@ const Record* Reader::next() {
     current_.header = h;
     current_.offset = at;
     current_.payload = {source_->data() + sizeof(RecordHeader), static_cast<std::size_t>(h.payload_size)};
+    current_.file_fd = source_->file_fd();
+    current_.file_offset = source_->file_offset() + sizeof(RecordHeader);
     check_record(current_);
     source_->consume(static_cast<std::size_t>(total));
     good_bytes_ = at + total;

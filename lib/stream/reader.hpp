@@ -17,6 +17,10 @@ struct Record {
     RecordHeader header{};
     std::span<const std::byte> payload;
     std::uint64_t offset = 0; // byte offset of the header from the start of the stream
+    /// When the stream is a mapped regular file: that file and the payload's offset in it, so that a
+    /// forwarded payload can go from the page cache to the output in the kernel (sendfile). Else -1.
+    int file_fd = -1;
+    std::uint64_t file_offset = 0;
     RecordType type() const { return static_cast<RecordType>(header.type); }
     RecordMeta meta() const { return {header.sensor_id, header.frame_id, header.stamp_ns}; }
 };
@@ -25,6 +29,7 @@ struct ReaderOptions {
     std::uint64_t max_payload = kDefaultMaxPayload; // larger claims are corruption; never allocated
     bool verify_payload_crc = false;                // headers are always checked
     bool allow_mmap = true;                         // false: always the pipe path (for tests, benchmarks)
+    std::size_t block_size = 4u << 20;              // first buffer of the pipe path; it grows as records need
 };
 
 class Source; // reader.cpp

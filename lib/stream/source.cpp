@@ -37,6 +37,12 @@ class MappedSource final : public Source {
     const std::byte* data() const override { return base_ + start_ + position_; }
     void consume(std::size_t n) override { position_ += n; }
     bool mapped() const override { return true; }
+    void copy(void* out, std::size_t n) const override {
+        if (::pread(fd_, out, n, static_cast<off_t>(start_ + position_)) == static_cast<ssize_t>(n)) return;
+        Source::copy(out, n);
+    }
+    int file_fd() const override { return fd_; }
+    std::uint64_t file_offset() const override { return start_ + position_; }
 
   private:
     int fd_;
@@ -57,8 +63,8 @@ Buffer allocate(std::size_t bytes) {
 
 class BlockSource final : public Source {
   public:
-    explicit BlockSource(int fd)
-        : fd_(fd), capacity_(kInitialCapacity), buffer_(allocate(kInitialCapacity)) {
+    BlockSource(int fd, std::size_t block_size)
+        : fd_(fd), capacity_(padded(std::max<std::size_t>(block_size, kAlignment))), buffer_(allocate(capacity_)) {
         raise_pipe_size(fd);
     }
     std::size_t ensure(std::size_t n) override {
@@ -84,8 +90,6 @@ class BlockSource final : public Source {
     bool mapped() const override { return false; }
 
   private:
-    static constexpr std::size_t kInitialCapacity = 4u << 20;
-
     // Called when the buffer is full: move the unread tail to the front (records start at 64-byte
     // offsets, so alignment is kept), or, when it is all unread, double the buffer (never beyond `n`).
     // Growth thus follows the bytes that actually arrive, whatever size a header claims.
@@ -113,7 +117,9 @@ class BlockSource final : public Source {
 
 } // namespace
 
-std::unique_ptr<Source> open_source(int fd, bool allow_mmap) {
+void Source::copy(void* out, std::size_t n) const { std::memcpy(out, data(), n); }
+
+std::unique_ptr<Source> open_source(int fd, bool allow_mmap, std::size_t block_size) {
     struct stat st {};
     if (allow_mmap && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
         const off_t start = ::lseek(fd, 0, SEEK_CUR);
@@ -121,7 +127,7 @@ std::unique_ptr<Source> open_source(int fd, bool allow_mmap) {
             return std::make_unique<MappedSource>(fd, static_cast<std::uint64_t>(start),
                                                   static_cast<std::uint64_t>(st.st_size));
     }
-    return std::make_unique<BlockSource>(fd);
+    return std::make_unique<BlockSource>(fd, block_size);
 }
 
 void raise_pipe_size(int fd, int bytes) {

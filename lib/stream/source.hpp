@@ -14,7 +14,13 @@ class Source {
     /// The current position's bytes; valid until the next ensure().
     virtual const std::byte* data() const = 0;
     virtual void consume(std::size_t n) = 0;
+    /// Copy `n` bytes at the current position (after ensure(n)). A mapped source reads them with pread,
+    /// so that scanning record headers never faults in the mapping's pages.
+    virtual void copy(void* out, std::size_t n) const;
     virtual bool mapped() const = 0;
+    /// A mapped source's file descriptor and the file offset of the current position; -1 otherwise.
+    virtual int file_fd() const { return -1; }
+    virtual std::uint64_t file_offset() const { return 0; }
     /// Bytes consumed since the stream's start.
     std::uint64_t position() const { return position_; }
 
@@ -24,6 +30,6 @@ class Source {
 
 /// A mapping when `fd` is a regular file positioned at a 64-byte boundary (and `allow_mmap`), else a
 /// block reader whose buffer grows only as bytes arrive.
-std::unique_ptr<Source> open_source(int fd, bool allow_mmap);
+std::unique_ptr<Source> open_source(int fd, bool allow_mmap, std::size_t block_size);
 
 } // namespace slamfuse::stream

@@ -6,7 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <sys/sendfile.h>
 #include <sys/uio.h>
+#include <stdexcept>
 #include <system_error>
 #include <unistd.h>
 
@@ -80,7 +82,32 @@ void Writer::forward(const Record& record) {
     RecordHeader h = record.header;
     h.sequence = sequence_;
     h.header_crc = header_crc(h);
+    if (record.file_fd >= 0 && record.payload.size() > options_.buffer_size / 4) {
+        // A large payload of a mapped file goes from the page cache to the output inside the kernel:
+        // no copy through user space, and no page faults on the mapping.
+        ++sequence_;
+        bytes_ += sizeof h + padded(h.payload_size);
+        flush();
+        write_all({bytes_of(h)});
+        send_file(record.file_fd, record.file_offset, record.payload.size());
+        write_all({padding_for(h.payload_size)});
+        return;
+    }
     emit(h, record.payload, {});
+}
+
+void Writer::send_file(int in_fd, std::uint64_t offset, std::uint64_t size) {
+    auto off = static_cast<off_t>(offset);
+    while (size > 0) {
+        const ssize_t n = ::sendfile(fd_, in_fd, &off, size);
+        if (n < 0) {
+            if (errno == EINTR || errno == EAGAIN) continue;
+            if (errno == EPIPE) throw BrokenPipe();
+            throw std::system_error(errno, std::generic_category(), "sendfile");
+        }
+        if (n == 0) throw std::runtime_error("sendfile: the input file shrank while being read");
+        size -= static_cast<std::uint64_t>(n);
+    }
 }
 
 void Writer::finish() {

@@ -37,7 +37,8 @@ class Writer {
     void write(const SensorInfo& sensor);
 
     /// Pass a record on unchanged (type, meta, payload and its CRC); only the sequence is renumbered.
-    /// A mapped payload goes from the mapping to the file descriptor with no intermediate copy.
+    /// A large payload of a mapped file goes from the page cache to the output in the kernel
+    /// (sendfile); others are written straight from where they are, with no intermediate copy.
     void forward(const Record& record);
 
     void finish();
@@ -49,6 +50,7 @@ class Writer {
     void emit(RecordHeader header, std::span<const std::byte> head, std::span<const std::byte> body);
     void append(std::span<const std::byte> bytes);
     void write_all(std::initializer_list<std::span<const std::byte>> parts);
+    void send_file(int in_fd, std::uint64_t offset, std::uint64_t size);
 
     int fd_;
     WriterOptions options_;

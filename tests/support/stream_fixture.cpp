@@ -5,6 +5,7 @@
 #include "stream/stage.hpp"
 #include "stream/writer.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <unistd.h>
 
@@ -44,12 +45,15 @@ int main(int argc, char** argv) {
             stream::StageOutput out(w, cli::provenance(argc, argv));
             stream::forward_all(r, out);
         } else if (*scan) {
+            // Timed inside the process, from opening the input to its end record, without process start-up.
+            const auto start = std::chrono::steady_clock::now();
             stream::Reader r(cli::open_input("-", io.force), ro);
             std::uint64_t payload = 0;
             while (const auto* rec = r.next()) payload += rec->header.payload_size;
-            std::printf("%llu records %llu payload bytes %llu stream bytes\n",
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::printf("%llu records %llu payload bytes %llu stream bytes in %.6f s\n",
                         static_cast<unsigned long long>(r.records_read()), static_cast<unsigned long long>(payload),
-                        static_cast<unsigned long long>(r.good_bytes()));
+                        static_cast<unsigned long long>(r.good_bytes()), seconds);
         }
         return cli::kOk;
     });
