@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/LU>
 #include <limits>
 #include <numbers>
 
@@ -27,8 +28,12 @@ KittiResult kitti_segment_errors(const std::vector<Pose3>& gt, const std::vector
             const auto it = std::upper_bound(d.begin() + static_cast<std::ptrdiff_t>(f), d.end(), d[f] + L);
             if (it == d.end()) continue;
             const auto l = static_cast<std::size_t>(it - d.begin());
-            const Pose3 E = (est[f].inverse() * est[l]).inverse() * (gt[f].inverse() * gt[l]);
-            const double te = E.translation().norm() / L, re = geometry::rotation_angle(E) / L;
+            // Full matrix inverses, as the devkit's Matrix::inv (files hold slightly non-orthonormal R).
+            const Eigen::Matrix4d dg = gt[f].matrix().inverse() * gt[l].matrix();
+            const Eigen::Matrix4d de = est[f].matrix().inverse() * est[l].matrix();
+            const Eigen::Matrix4d E = de.inverse() * dg;
+            const double te = E.block<3, 1>(0, 3).norm() / L;
+            const double re = geometry::rotation_angle(Eigen::Matrix3d(E.block<3, 3>(0, 0))) / L;
             t_sum[k] += te, r_sum[k] += re, ++count[k];
             t_all += te, r_all += re, ++r.segments;
         }

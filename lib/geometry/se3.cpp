@@ -1,5 +1,6 @@
 #include "geometry/se3.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamfuse::geometry {
@@ -24,8 +25,7 @@ stream::Pose to_stream(const Pose3& pose) {
 }
 
 double rotation_angle(const Eigen::Matrix3d& R) {
-    const Eigen::Vector3d v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
-    return std::atan2(0.5 * v.norm(), 0.5 * (R.trace() - 1.0));
+    return std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0));
 }
 
 Pose3 apply(const Sim3& S, const Pose3& pose) {

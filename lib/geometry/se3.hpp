@@ -14,8 +14,8 @@ Pose3 make_pose(const Eigen::Vector3d& t, const Eigen::Quaterniond& q);
 Pose3 from_stream(const stream::Pose& pose);
 stream::Pose to_stream(const Pose3& pose);
 
-/// Rotation angle in radians of a rotation matrix: theta = atan2(|vee(R - R^T)| / 2, (tr R - 1) / 2).
-/// Accurate for small and large angles alike (unlike acos of the trace).
+/// Rotation angle in radians: acos(clamp((tr R - 1) / 2, -1, 1)), as the KITTI devkit and evo compute it
+/// (on a slightly non-orthonormal matrix read from a file, other formulas give slightly other values).
 double rotation_angle(const Eigen::Matrix3d& R);
 inline double rotation_angle(const Pose3& T) {
     return rotation_angle(T.linear());

@@ -1,0 +1,69 @@
+// slam-eval on the real trajectories against values from tests/eval/reference_metrics.py (numpy).
+#include "support.hpp"
+
+#include <cmath>
+#include <doctest/doctest.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+using nlohmann::json;
+using namespace slamfuse;
+
+namespace {
+
+std::string quote(const std::string& s) {
+    return "'" + s + "'";
+}
+
+/// Every number in `expect` must be in `got` at the same place: integers exactly, reals within 1e-6
+/// relative (1e-9 absolute).
+void compare(const json& expect, const json& got, const std::string& where) {
+    if (expect.is_object()) {
+        for (const auto& [k, v] : expect.items()) {
+            INFO(where << "." << k);
+            REQUIRE(got.contains(k));
+            compare(v, got[k], where + "." + k);
+        }
+    } else if (expect.is_array()) {
+        REQUIRE(got.is_array());
+        REQUIRE(got.size() == expect.size());
+        for (std::size_t i = 0; i < expect.size(); ++i)
+            compare(expect[i], got[i], where + "[" + std::to_string(i) + "]");
+    } else if (expect.is_number_integer()) {
+        INFO(where);
+        CHECK(got.get<long long>() == expect.get<long long>());
+    } else {
+        INFO(where);
+        REQUIRE(got.is_number());
+        const double e = expect.get<double>(), g = got.get<double>();
+        CHECK(std::abs(g - e) <= std::max(1e-9, 1e-6 * std::abs(e)));
+    }
+}
+
+} // namespace
+
+TEST_CASE("real trajectories match the independent reference script") {
+    std::ifstream in(std::string(EVAL_TEST_DIR) + "/reference_values.json");
+    REQUIRE(in);
+    const json reference = json::parse(in);
+    const std::string data = test::data_dir();
+    const std::vector<std::string> path_options{"--gt", "--est", "--gt-times", "--est-times"};
+    for (const auto& c : reference["cases"]) {
+        const std::string name = c["name"];
+        INFO("case: " << name);
+        std::string cmd = test::bin("slam-eval") + " --json";
+        const auto& args = c["args"];
+        for (std::size_t i = 0; i < args.size(); ++i) {
+            std::string a = args[i];
+            const bool is_path = i > 0 && std::find(path_options.begin(), path_options.end(),
+                                                    std::string(args[i - 1])) != path_options.end();
+            cmd += " " + quote(is_path ? data + "/" + a : a);
+        }
+        const test::Run run = test::sh(cmd);
+        INFO(cmd << "\n" << run.err);
+        REQUIRE(run.exit_code == 0);
+        const json got = json::parse(run.out);
+        CHECK(got["schema"] == "slamfuse.eval/1");
+        compare(c["expect"], got, name);
+    }
+}
