@@ -70,10 +70,9 @@ TEST_CASE("tum: fr3/teddy pairs as associate.py, fr3 intrinsics, depth scale 500
             CHECK(sign * p.q[i] == doctest::Approx(std::stod(rows[k][4 + i])).epsilon(1e-3));
     }
     // Poses go with the frames they precede: every pose's stamp is at most its frame's RGB stamp.
-    const auto rgb = c.of(stream::RecordType::Image, c.sensor("rgb").id);
     for (const auto* r : gt)
-        if (r->meta.stamp_ns <= rgb.back()->meta.stamp_ns)
-            REQUIRE(r->meta.stamp_ns <= rgb[r->meta.frame_id]->meta.stamp_ns);
+        if (r->meta.stamp_ns <= rgb_recs.back()->meta.stamp_ns)
+            REQUIRE(r->meta.stamp_ns <= rgb_recs[r->meta.frame_id]->meta.stamp_ns);
 }
 
 TEST_CASE("tum: a camera file overrides the folder name, an unknown folder needs one") {
