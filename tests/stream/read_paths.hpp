@@ -23,7 +23,7 @@ template <class F>
 void with_reader(const std::vector<std::byte>& bytes, ReadPath path, F&& f, stream::ReaderOptions options = {}) {
     std::signal(SIGPIPE, SIG_IGN);
     if (path == ReadPath::Mapped) {
-        const std::string file = temp_dir() + "/stream.slf";
+        static const std::string file = temp_dir() + "/stream.slf"; // rewritten for every call
         write_file(file, bytes);
         const int fd = ::open(file.c_str(), O_RDONLY);
         REQUIRE(fd >= 0);

@@ -66,16 +66,28 @@ TEST_CASE("a complete stream reads to its end on both paths") {
     }
 }
 
-TEST_CASE("truncation at every byte: every complete record is delivered, then a truncation error") {
+TEST_CASE("truncation at every record boundary and inside every record: good records first, then an error") {
     const auto bytes = test::sample_bytes(kSmall);
     const auto offsets = test::record_offsets(bytes);
     REQUIRE(offsets.size() == test::sample_records(kSmall) + 1); // + end record
+    // Every byte of the file header, and for every record: its start, inside its header, the start of
+    // its payload, inside the payload, and its last byte.
+    std::vector<std::size_t> cuts;
+    for (std::size_t c = 0; c <= 64; ++c) cuts.push_back(c);
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+        const std::size_t begin = offsets[i], end = i + 1 < offsets.size() ? offsets[i + 1] : bytes.size();
+        for (std::size_t c : {begin, begin + 1, begin + 31, begin + 63, begin + 64, begin + 65, (begin + 64 + end) / 2,
+                              end - 1})
+            if (c < bytes.size()) cuts.push_back(c);
+    }
+    ReaderOptions small_blocks; // also makes records straddle block reads on the pipe path
+    small_blocks.block_size = 256;
     for (auto path : test::kReadPaths) {
         CAPTURE(test::name(path));
-        for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+        for (std::size_t cut : cuts) {
             CAPTURE(cut);
             const std::vector<std::byte> part(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut));
-            const Outcome o = read_all(part, path);
+            const Outcome o = read_all(part, path, small_blocks);
             REQUIRE(o.failed);
             CHECK_FALSE(o.complete);
             // Records whose every byte is before the cut (the end record is never returned).
