@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""report.py OUT: plots of error against perturbation value (one per dataset, one line per algorithm;
+partial failures as orange triangles, total failures as red crosses, drawn at the top when the failed runs
+left no error to plot) as OUT/plots/DATASET.png and .svg via gnuplot, and OUT/report.html with the plots,
+the breakpoint table and the summary table. Reads OUT/summary.csv and OUT/breakpoints.csv (aggregate.py)."""
+import csv
+import html
+import json
+import os
+import subprocess
+import sys
+
+MARK = {"none": ("7", "#1f77b4", "no failure"), "partial": ("9", "#ff7f0e", "partial failure"),
+        "total": ("2", "#d62728", "total failure")}
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(s):
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return None
+
+
+def plot(out, dataset, rows, spec):
+    """Writes one gnuplot data block per algorithm and failure class; returns the plot's base path."""
+    base = os.path.join(out, "plots", dataset)
+    os.makedirs(os.path.dirname(base), exist_ok=True)
+    algos = list(dict.fromkeys(r["algorithm"] for r in rows))
+    errors = [num(r["ate_rmse_mean"]) for r in rows if num(r["ate_rmse_mean"]) is not None]
+    top = max(errors) * 1.1 if errors and max(errors) > 0 else 1.0
+    data, series = [], []
+    for a in algos:
+        mine = sorted((r for r in rows if r["algorithm"] == a), key=lambda r: float(r["value"]))
+        data.append("\n".join("%s %s %s" % (r["value"], r["ate_rmse_mean"] or "NaN", r["ate_rmse_std"] or "0")
+                              for r in mine))
+        series.append(("'-' using 1:2 with linespoints lw 2 title '%s'" % a.replace("'", ""), None))
+        for cls in ("partial", "total"):
+            pts = [r for r in mine if r["failure"] == cls]
+            if pts:
+                data.append("\n".join("%s %s" % (r["value"], r["ate_rmse_mean"] or "%g" % top) for r in pts))
+                pt, colour, label = MARK[cls]
+                series.append(("'-' using 1:2 with points pt %s ps 2 lc rgb '%s' title '%s %s'"
+                               % (pt, colour, a.replace("'", ""), label), None))
+    p = spec["perturbation"]
+    head = ["set xlabel '%s %s'" % (p["kind"], p["param"]),
+            "set ylabel 'ATE RMSE (m), mean of %d repeats'" % spec["repeats"],
+            "set title '%s on %s'" % (spec["name"], dataset), "set key outside right", "set grid",
+            "set yrange [0:%g]" % (top * 1.05), "set datafile missing 'NaN'"]
+    body = "plot " + ", ".join(s for s, _ in series) + "\n" + "".join(d + "\ne\n" for d in data)
+    for term, ext in (("pngcairo noenhanced size 900,500", "png"), ("svg noenhanced size 900,500", "svg")):
+        script = "set terminal %s\nset output '%s.%s'\n%s\n%s" % (term, base, ext, "\n".join(head), body)
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    return base
+
+
+def table(rows, columns, classes=None):
+    out = ["<table><tr>" + "".join("<th>%s</th>" % html.escape(c) for c in columns) + "</tr>"]
+    for r in rows:
+        cls = ' class="%s"' % r[classes] if classes and r.get(classes) else ""
+        out.append("<tr%s>" % cls + "".join("<td>%s</td>" % html.escape(str(r[c])) for c in columns) + "</tr>")
+    return "\n".join(out + ["</table>"])
+
+
+def main(argv):
+    if len(argv) != 2:
+        print("usage: report.py OUT", file=sys.stderr)
+        return 2
+    out = argv[1]
+    with open(os.path.join(out, "sweep.json")) as f:
+        spec = json.load(f)
+    summary = read_csv(os.path.join(out, "summary.csv"))
+    breaks = read_csv(os.path.join(out, "breakpoints.csv"))
+    results = read_csv(os.path.join(out, "results.csv"))
+    plots = []
+    for dataset in dict.fromkeys(r["dataset"] for r in summary):
+        base = plot(out, dataset, [r for r in summary if r["dataset"] == dataset], spec)
+        plots.append(os.path.relpath(base, out))
+    for b in breaks:
+        b["partial_from"] = b["partial_from"] or "none in range"
+        b["total_from"] = b["total_from"] or "none in range"
+    failed = [r for r in results if r["status"] != "ok"]
+    p = spec["perturbation"]
+    crit = ", ".join("%s > %s" % (k, v) for k, v in spec["failure"].items()) or "tool failures only"
+    page = ["<!doctype html><html><head><meta charset='utf-8'><title>sweep %s</title>" % html.escape(spec["name"]),
+            "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;margin:1em 0}"
+            "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}.partial{background:#ffe0b0}"
+            ".total,.failed{background:#f8c0c0}.missing{background:#ddd}</style></head><body>",
+            "<h1>Sweep %s</h1>" % html.escape(spec["name"]),
+            "<p>%s: %s of %s over %s; %d repeats per value (seed %d + repeat), perturbed at the %s of slam-run "
+            "in random windows %s; failure: %s, or any tool of the pipeline failing. A value is a partial failure "
+            "when some of its repeats fail, a total failure when all do.</p>"
+            % (html.escape(p["kind"]), html.escape(p["param"]), html.escape(", ".join(p.get("sensors", []) + p.get("kinds", []))),
+               html.escape(" ".join(str(v) for v in spec["values"])), spec["repeats"], spec["seed"],
+               "input" if p["stage"] == "input" else "output", html.escape(json.dumps(p["windows"])), html.escape(crit)),
+            "<p>Rows: <a href='results.csv'>results.csv</a> (one per cell), <a href='summary.csv'>summary.csv</a>, "
+            "<a href='breakpoints.csv'>breakpoints.csv</a>.</p>", "<h2>Error against perturbation value</h2>"]
+    page += ["<p><img src='%s.svg' alt='%s'></p>" % (html.escape(b), html.escape(b)) for b in plots]
+    page += ["<h2>Breakpoints (where failure begins, going outward from the baseline)</h2>",
+             table(breaks, ["algorithm", "dataset", "baseline", "side", "partial_from", "total_from"]),
+             "<h2>Per value</h2>",
+             table(summary, ["algorithm", "dataset", "value", "repeats", "done", "failures", "failure",
+                             "ate_rmse_mean", "ate_rmse_std", "rpe_rmse_mean", "compute_mean_ms"], "failure"),
+             "<h2>Failed or missing cells (%d of %d)</h2>" % (len(failed), len(results)),
+             table(failed, ["cell", "status", "why"], "status"), "</body></html>"]
+    with open(os.path.join(out, "report.html.tmp"), "w") as f:
+        f.write("\n".join(page) + "\n")
+    os.replace(os.path.join(out, "report.html.tmp"), os.path.join(out, "report.html"))
+    print("report: " + os.path.join(out, "report.html"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# run-cell.sh CELL_DIR DATA.slf: runs one cell's pipeline and records what happened.
+#   stage input:  slam-fuzz -c fuzz.json -i DATA | slam-run ALGO ARGS | slam-eval --json CRITERIA
+#   stage output: slam-run ALGO ARGS -i DATA -o run.slf; slam-fuzz -c fuzz.json -i run.slf | slam-eval ...
+# The perturbed stream only ever flows through the pipe (stage output keeps the unperturbed run output
+# until the cell ends, then deletes it). Writes eval.json, fuzz.err, run.err, eval.err and, last, `done`
+# (key=value lines: exit codes, wall time, host): a failing pipeline is a result, never an error of this
+# script. The tools and their flags come from the environment that scripts/sweep.mk exports.
+set -u
+cell=$1 data=$2
+: "${SWEEP_FUZZ:?}" "${SWEEP_RUN:?}" "${SWEEP_EVAL:?}"
+read -r -a fuzz_cmd <<<"$SWEEP_FUZZ"
+read -r -a run_cmd <<<"$SWEEP_RUN"
+read -r -a eval_cmd <<<"$SWEEP_EVAL"
+read -r -a eval_args <<<"${SWEEP_EVAL_ARGS:-}"
+read -r -a fuzz_config <<<"${SWEEP_FUZZ_CONFIG_FLAG:--c}"
+read -r -a in_flag <<<"${SWEEP_INPUT_FLAG:--i}"
+read -r -a out_flag <<<"${SWEEP_OUTPUT_FLAG:--o}"
+
+id=$(basename "$cell")
+algo='' stage=''
+. "$cell/cell.env" # algo=..., stage=... (written by expand.py)
+mapfile -t args <"$cell/args"
+rm -f "$cell/done" "$cell/eval.json"
+echo "$id" >>"$(dirname "$(dirname "$cell")")/ran.log"
+start=$(date +%s.%N)
+fuzz_rc=0 run_rc=0 eval_rc=0
+if [ "$stage" = output ]; then
+    "${run_cmd[@]}" "$algo" "${args[@]}" "${in_flag[@]}" "$data" "${out_flag[@]}" "$cell/run.slf" 2>"$cell/run.err"
+    run_rc=$?
+    "${fuzz_cmd[@]}" "${fuzz_config[@]}" "$cell/fuzz.json" "${in_flag[@]}" "$cell/run.slf" 2>"$cell/fuzz.err" |
+        "${eval_cmd[@]}" "${eval_args[@]}" >"$cell/eval.json" 2>"$cell/eval.err"
+    codes=("${PIPESTATUS[@]}")
+    fuzz_rc=${codes[0]} eval_rc=${codes[1]}
+    rm -f "$cell/run.slf"
+else
+    "${fuzz_cmd[@]}" "${fuzz_config[@]}" "$cell/fuzz.json" "${in_flag[@]}" "$data" 2>"$cell/fuzz.err" |
+        "${run_cmd[@]}" "$algo" "${args[@]}" 2>"$cell/run.err" |
+        "${eval_cmd[@]}" "${eval_args[@]}" >"$cell/eval.json" 2>"$cell/eval.err"
+    codes=("${PIPESTATUS[@]}")
+    fuzz_rc=${codes[0]} run_rc=${codes[1]} eval_rc=${codes[2]}
+fi
+end=$(date +%s.%N)
+{
+    echo "fuzz_rc=$fuzz_rc"
+    echo "run_rc=$run_rc"
+    echo "eval_rc=$eval_rc"
+    echo "wall_s=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }')"
+    echo "host=$(hostname)"
+    echo "slurm_job=${SLURM_ARRAY_JOB_ID:-}${SLURM_ARRAY_TASK_ID:+_$SLURM_ARRAY_TASK_ID}"
+} >"$cell/done.tmp"
+mv "$cell/done.tmp" "$cell/done"
