@@ -1,10 +1,10 @@
 #include "fuzz/camera.hpp"
 
+#include "fuzz/jpeg.hpp"
 #include "fuzz/rng.hpp"
 
 #include <cmath>
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <vector>
@@ -80,18 +80,6 @@ cv::Mat disc_kernel(double radius) {
     return k / cv::sum(k)[0];
 }
 
-void jpeg(const cv::Mat& src, cv::Mat& dst, int quality, bool rgb) {
-    cv::Mat bgr = src;
-    if (rgb) cv::cvtColor(src, bgr, cv::COLOR_RGB2BGR);
-    std::vector<std::uint8_t> bytes;
-    cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
-    cv::Mat decoded = cv::imdecode(bytes, src.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-    if (rgb)
-        cv::cvtColor(decoded, dst, cv::COLOR_BGR2RGB);
-    else
-        dst = decoded;
-}
-
 void occlude(const cv::Mat& src, cv::Mat& dst, int count, double size, double value, std::uint64_t seed) {
     src.copyTo(dst);
     Rng rng(seed);
@@ -160,7 +148,7 @@ void perturb_camera(const std::string& kind, const Values& v, const cv::Mat& src
     } else if (kind == "salt_pepper") {
         salt_pepper(src, dst, get(v, "fraction"), get(v, "salt"), seed);
     } else if (kind == "jpeg") {
-        jpeg(src, dst, static_cast<int>(get(v, "quality")), rgb);
+        jpeg_round_trip(src, dst, static_cast<int>(get(v, "quality")), rgb);
     } else if (kind == "occlusion") {
         occlude(src, dst, static_cast<int>(get(v, "count")), get(v, "size"), get(v, "value"), seed);
     } else if (kind == "vignetting") {

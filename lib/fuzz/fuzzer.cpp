@@ -32,6 +32,7 @@ struct Fuzzer::SensorState {
     std::vector<Binding> bindings;
     std::size_t history_depth = 0; // frames of original data kept (delay, duplicate)
     std::deque<std::vector<std::byte>> history;
+    cv::Mat images[2]; // camera results, reused frame after frame (ping-pong along a chain of perturbations)
 };
 
 namespace {
@@ -336,9 +337,11 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
     if (type == RecordType::Image) {
         const stream::Image image = stream::decode<stream::Image>(working);
         cv::Mat current = stream::as_mat(image);
+        int buffer = 0;
         for (const Applied& a : applied) {
             if (a.family != Family::Camera) continue;
-            cv::Mat next;
+            cv::Mat& next = state.images[buffer];
+            buffer ^= 1;
             perturb_camera(a.perturbation->kind, a.values, current, next, a.seed,
                            image.format == stream::PixelFormat::Rgb8);
             current = next;
