@@ -14,8 +14,12 @@ namespace {
 
 void decode_as_type(const Record& r) {
     switch (r.type()) {
-    case RecordType::StreamInfo: (void)decode<StreamInfo>(r); break;
-    case RecordType::SensorInfo: (void)decode<SensorInfo>(r); break;
+    case RecordType::StreamInfo:
+        (void)decode<StreamInfo>(r);
+        break;
+    case RecordType::SensorInfo:
+        (void)decode<SensorInfo>(r);
+        break;
     case RecordType::Image:
     case RecordType::Depth: {
         const Image img = decode<Image>(r);
@@ -29,15 +33,30 @@ void decode_as_type(const Record& r) {
         (void)x;
         break;
     }
-    case RecordType::Imu: (void)decode<ImuBatch>(r); break;
+    case RecordType::Imu:
+        (void)decode<ImuBatch>(r);
+        break;
     case RecordType::GroundTruthPose:
-    case RecordType::EstimatedPose: (void)decode<PoseRecord>(r); break;
-    case RecordType::Perturbation: (void)decode<Perturbation>(r); break;
-    case RecordType::Timing: (void)decode<Timing>(r); break;
-    case RecordType::Event: (void)decode<Event>(r); break;
-    case RecordType::Metric: (void)decode<Metric>(r); break;
-    case RecordType::Provenance: (void)decode<Provenance>(r); break;
-    default: break;
+    case RecordType::EstimatedPose:
+        (void)decode<PoseRecord>(r);
+        break;
+    case RecordType::Perturbation:
+        (void)decode<Perturbation>(r);
+        break;
+    case RecordType::Timing:
+        (void)decode<Timing>(r);
+        break;
+    case RecordType::Event:
+        (void)decode<Event>(r);
+        break;
+    case RecordType::Metric:
+        (void)decode<Metric>(r);
+        break;
+    case RecordType::Provenance:
+        (void)decode<Provenance>(r);
+        break;
+    default:
+        break;
     }
 }
 

@@ -29,7 +29,9 @@ double now_s() {
 
 } // namespace
 
-std::string_view tool_name() { return g_tool; }
+std::string_view tool_name() {
+    return g_tool;
+}
 
 int run(std::string_view tool, const std::function<int()>& body) {
     g_tool = std::string(tool);
@@ -62,7 +64,8 @@ int open_input(const std::string& path, bool force) {
         if (fd < 0) throw Failure("cannot open " + path + ": " + std::strerror(errno));
     }
     if (!force && ::isatty(fd))
-        throw UsageError("refusing to read a binary stream from a terminal: pipe one in, give -i FILE, or --force");
+        throw UsageError(
+            "refusing to read a binary stream from a terminal: pipe one in, give -i FILE, or --force");
     return fd;
 }
 
@@ -73,17 +76,21 @@ int open_output(const std::string& path, bool force) {
         if (fd < 0) throw Failure("cannot create " + path + ": " + std::strerror(errno));
     }
     if (!force && ::isatty(fd))
-        throw UsageError("refusing to write a binary stream to a terminal: redirect it, give -o FILE, or --force");
+        throw UsageError(
+            "refusing to write a binary stream to a terminal: redirect it, give -o FILE, or --force");
     return fd;
 }
 
-void warn(const std::string& message) { std::fprintf(stderr, "%s: warning: %s\n", g_tool.c_str(), message.c_str()); }
+void warn(const std::string& message) {
+    std::fprintf(stderr, "%s: warning: %s\n", g_tool.c_str(), message.c_str());
+}
 
 stream::Provenance provenance(int argc, char** argv) {
     stream::Provenance p;
     p.tool = g_tool;
     p.version = kVersion;
-    for (int i = 1; i < argc; ++i) p.args.emplace_back(argv[i]);
+    for (int i = 1; i < argc; ++i)
+        p.args.emplace_back(argv[i]);
     const std::time_t t = std::time(nullptr);
     char buf[32];
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
@@ -94,7 +101,9 @@ stream::Provenance provenance(int argc, char** argv) {
 Progress::Progress(std::string label, std::uint64_t total)
     : label_(std::move(label)), total_(total), enabled_(::isatty(STDERR_FILENO) != 0), started_(now_s()) {}
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+    finish();
+}
 
 void Progress::update(std::uint64_t done) {
     if (!enabled_) return;

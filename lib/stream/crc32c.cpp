@@ -12,11 +12,13 @@ constexpr std::array<std::array<std::uint32_t, 256>, 8> make_tables() {
     std::array<std::array<std::uint32_t, 256>, 8> t{};
     for (std::uint32_t i = 0; i < 256; ++i) {
         std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ ((c & 1u) ? kPolynomial : 0u);
+        for (int k = 0; k < 8; ++k)
+            c = (c >> 1) ^ ((c & 1u) ? kPolynomial : 0u);
         t[0][i] = c;
     }
     for (std::uint32_t i = 0; i < 256; ++i)
-        for (std::size_t s = 1; s < 8; ++s) t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFFu];
+        for (std::size_t s = 1; s < 8; ++s)
+            t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFFu];
     return t;
 }
 constexpr auto kTables = make_tables();
@@ -33,7 +35,8 @@ std::uint32_t crc_software(const unsigned char* p, std::size_t n, std::uint32_t 
         p += 8;
         n -= 8;
     }
-    while (n--) crc = (crc >> 8) ^ kTables[0][(crc ^ *p++) & 0xFF];
+    while (n--)
+        crc = (crc >> 8) ^ kTables[0][(crc ^ *p++) & 0xFF];
     return crc;
 }
 
@@ -49,7 +52,8 @@ __attribute__((target("sse4.2"))) std::uint32_t crc_hardware(const unsigned char
         n -= 8;
     }
     auto c32 = static_cast<std::uint32_t>(c);
-    while (n--) c32 = __builtin_ia32_crc32qi(c32, *p++);
+    while (n--)
+        c32 = __builtin_ia32_crc32qi(c32, *p++);
     return c32;
 }
 const bool kHaveHardware = __builtin_cpu_supports("sse4.2");

@@ -12,49 +12,71 @@ E parse_enum(const std::string& name, const std::pair<E, const char*> (&table)[N
     throw std::invalid_argument("unknown " + std::string(what) + " '" + name + "'");
 }
 
-template <class E, std::size_t N> std::string print_enum(E value, const std::pair<E, const char*> (&table)[N]) {
+template <class E, std::size_t N>
+std::string print_enum(E value, const std::pair<E, const char*> (&table)[N]) {
     for (const auto& [v, text] : table)
         if (v == value) return text;
     return "unknown";
 }
 
 const std::pair<SensorKind, const char*> kSensorKinds[] = {
-    {SensorKind::Camera, "camera"}, {SensorKind::Depth, "depth"},
-    {SensorKind::StereoPair, "stereo-pair"}, {SensorKind::Lidar, "lidar"},
-    {SensorKind::Imu, "imu"}, {SensorKind::GroundTruth, "ground-truth"},
+    {SensorKind::Camera, "camera"},
+    {SensorKind::Depth, "depth"},
+    {SensorKind::StereoPair, "stereo-pair"},
+    {SensorKind::Lidar, "lidar"},
+    {SensorKind::Imu, "imu"},
+    {SensorKind::GroundTruth, "ground-truth"},
     {SensorKind::Estimate, "estimate"},
 };
 const std::pair<PixelFormat, const char*> kPixelFormats[] = {
-    {PixelFormat::Mono8, "mono8"}, {PixelFormat::Mono16, "mono16"}, {PixelFormat::Rgb8, "rgb8"},
+    {PixelFormat::Mono8, "mono8"}, {PixelFormat::Mono16, "mono16"},   {PixelFormat::Rgb8, "rgb8"},
     {PixelFormat::Bgr8, "bgr8"},   {PixelFormat::Depth16, "depth16"}, {PixelFormat::Depth32F, "depth32f"},
 };
 const std::pair<EventKind, const char*> kEventKinds[] = {
-    {EventKind::Initialised, "initialised"}, {EventKind::TrackingLost, "tracking-lost"},
-    {EventKind::Relocalised, "relocalised"}, {EventKind::LoopClosed, "loop-closed"},
-    {EventKind::Keyframe, "keyframe"},       {EventKind::Crashed, "crashed"},
-    {EventKind::Timeout, "timeout"},         {EventKind::Restarted, "restarted"},
+    {EventKind::Initialised, "initialised"},
+    {EventKind::TrackingLost, "tracking-lost"},
+    {EventKind::Relocalised, "relocalised"},
+    {EventKind::LoopClosed, "loop-closed"},
+    {EventKind::Keyframe, "keyframe"},
+    {EventKind::Crashed, "crashed"},
+    {EventKind::Timeout, "timeout"},
+    {EventKind::Restarted, "restarted"},
     {EventKind::Error, "error"},
 };
 
 } // namespace
 
-std::string to_string(SensorKind kind) { return print_enum(kind, kSensorKinds); }
-SensorKind sensor_kind_from_string(const std::string& name) { return parse_enum(name, kSensorKinds, "sensor kind"); }
-std::string to_string(PixelFormat format) { return print_enum(format, kPixelFormats); }
+std::string to_string(SensorKind kind) {
+    return print_enum(kind, kSensorKinds);
+}
+SensorKind sensor_kind_from_string(const std::string& name) {
+    return parse_enum(name, kSensorKinds, "sensor kind");
+}
+std::string to_string(PixelFormat format) {
+    return print_enum(format, kPixelFormats);
+}
 PixelFormat pixel_format_from_string(const std::string& name) {
     return parse_enum(name, kPixelFormats, "pixel format");
 }
-std::string to_string(EventKind kind) { return print_enum(kind, kEventKinds); }
-EventKind event_kind_from_string(const std::string& name) { return parse_enum(name, kEventKinds, "event kind"); }
+std::string to_string(EventKind kind) {
+    return print_enum(kind, kEventKinds);
+}
+EventKind event_kind_from_string(const std::string& name) {
+    return parse_enum(name, kEventKinds, "event kind");
+}
 
 std::uint32_t bytes_per_pixel(PixelFormat format) {
     switch (format) {
-    case PixelFormat::Mono8: return 1;
+    case PixelFormat::Mono8:
+        return 1;
     case PixelFormat::Mono16:
-    case PixelFormat::Depth16: return 2;
+    case PixelFormat::Depth16:
+        return 2;
     case PixelFormat::Rgb8:
-    case PixelFormat::Bgr8: return 3;
-    case PixelFormat::Depth32F: return 4;
+    case PixelFormat::Bgr8:
+        return 3;
+    case PixelFormat::Depth32F:
+        return 4;
     }
     return 0;
 }

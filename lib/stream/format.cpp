@@ -25,24 +25,40 @@ bool is_known(std::uint32_t type) {
     return false;
 }
 
-bool is_sensor_data(std::uint32_t type) { return type >= 0x0010 && type <= 0x0015; }
+bool is_sensor_data(std::uint32_t type) {
+    return type >= 0x0010 && type <= 0x0015;
+}
 
 std::string type_name(std::uint32_t type) {
     switch (static_cast<RecordType>(type)) {
-    case RecordType::StreamInfo: return "stream-info";
-    case RecordType::SensorInfo: return "sensor-info";
-    case RecordType::End: return "end";
-    case RecordType::Image: return "image";
-    case RecordType::Depth: return "depth";
-    case RecordType::PointCloud: return "point-cloud";
-    case RecordType::Imu: return "imu";
-    case RecordType::GroundTruthPose: return "ground-truth-pose";
-    case RecordType::EstimatedPose: return "estimated-pose";
-    case RecordType::Perturbation: return "perturbation";
-    case RecordType::Timing: return "timing";
-    case RecordType::Event: return "event";
-    case RecordType::Metric: return "metric";
-    case RecordType::Provenance: return "provenance";
+    case RecordType::StreamInfo:
+        return "stream-info";
+    case RecordType::SensorInfo:
+        return "sensor-info";
+    case RecordType::End:
+        return "end";
+    case RecordType::Image:
+        return "image";
+    case RecordType::Depth:
+        return "depth";
+    case RecordType::PointCloud:
+        return "point-cloud";
+    case RecordType::Imu:
+        return "imu";
+    case RecordType::GroundTruthPose:
+        return "ground-truth-pose";
+    case RecordType::EstimatedPose:
+        return "estimated-pose";
+    case RecordType::Perturbation:
+        return "perturbation";
+    case RecordType::Timing:
+        return "timing";
+    case RecordType::Event:
+        return "event";
+    case RecordType::Metric:
+        return "metric";
+    case RecordType::Provenance:
+        return "provenance";
     }
     char buf[32];
     std::snprintf(buf, sizeof buf, "unknown-0x%04x", static_cast<unsigned>(type));

@@ -42,7 +42,9 @@ enum class RecordType : std::uint32_t {
 };
 inline constexpr std::uint32_t kAncillaryBit = 0x8000;
 
-constexpr bool is_ancillary(std::uint32_t type) { return (type & kAncillaryBit) != 0; }
+constexpr bool is_ancillary(std::uint32_t type) {
+    return (type & kAncillaryBit) != 0;
+}
 /// Types this version knows how to decode.
 bool is_known(std::uint32_t type);
 /// Data records belong to a declared sensor and a frame.
@@ -78,7 +80,9 @@ struct RecordHeader {
 };
 static_assert(sizeof(RecordHeader) == 64);
 
-constexpr std::uint64_t padded(std::uint64_t n) { return (n + kAlignment - 1) / kAlignment * kAlignment; }
+constexpr std::uint64_t padded(std::uint64_t n) {
+    return (n + kAlignment - 1) / kAlignment * kAlignment;
+}
 
 /// What a writer needs to know of a record besides its type and payload.
 struct RecordMeta {

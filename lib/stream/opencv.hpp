@@ -10,12 +10,16 @@ namespace slamfuse::stream {
 
 inline int cv_type(PixelFormat format) {
     switch (format) {
-    case PixelFormat::Mono8: return CV_8UC1;
+    case PixelFormat::Mono8:
+        return CV_8UC1;
     case PixelFormat::Mono16:
-    case PixelFormat::Depth16: return CV_16UC1;
+    case PixelFormat::Depth16:
+        return CV_16UC1;
     case PixelFormat::Rgb8:
-    case PixelFormat::Bgr8: return CV_8UC3;
-    case PixelFormat::Depth32F: return CV_32FC1;
+    case PixelFormat::Bgr8:
+        return CV_8UC3;
+    case PixelFormat::Depth32F:
+        return CV_32FC1;
     }
     throw std::invalid_argument("no OpenCV type for pixel format");
 }
@@ -28,9 +32,14 @@ inline const cv::Mat as_mat(const Image& image) {
 
 /// An Image over a cv::Mat's pixels (no copy; valid while the Mat is), ready for encode().
 inline Image as_image(const cv::Mat& mat, PixelFormat format, double depth_scale = 0) {
-    if (mat.type() != cv_type(format)) throw std::invalid_argument("cv::Mat type does not match the pixel format");
-    return {static_cast<std::uint32_t>(mat.cols), static_cast<std::uint32_t>(mat.rows),
-            static_cast<std::uint32_t>(mat.step[0]), format, depth_scale, mat.data};
+    if (mat.type() != cv_type(format))
+        throw std::invalid_argument("cv::Mat type does not match the pixel format");
+    return {static_cast<std::uint32_t>(mat.cols),
+            static_cast<std::uint32_t>(mat.rows),
+            static_cast<std::uint32_t>(mat.step[0]),
+            format,
+            depth_scale,
+            mat.data};
 }
 
 } // namespace slamfuse::stream

@@ -26,7 +26,9 @@ Reader::Reader(int fd, ReaderOptions options)
 
 Reader::~Reader() = default;
 
-bool Reader::mapped() const { return source_->mapped(); }
+bool Reader::mapped() const {
+    return source_->mapped();
+}
 
 const SensorInfo& Reader::sensor(std::uint16_t id) const {
     auto it = sensors_.find(id);
@@ -47,8 +49,9 @@ void Reader::read_file_header() {
     FileHeader h;
     std::memcpy(&h, bytes, sizeof h);
     if (h.major != kVersionMajor)
-        throw StreamError("unsupported stream version " + std::to_string(h.major) + "." + std::to_string(h.minor) +
-                              " (this build reads " + std::to_string(kVersionMajor) + ".x)",
+        throw StreamError("unsupported stream version " + std::to_string(h.major) + "." +
+                              std::to_string(h.minor) + " (this build reads " +
+                              std::to_string(kVersionMajor) + ".x)",
                           8);
     if (h.crc != header_crc(h)) throw StreamError("corrupt file header (CRC mismatch)", 0);
     if (h.header_size != sizeof(FileHeader))
@@ -75,8 +78,8 @@ const Record* Reader::next() {
     source_->copy(&h, sizeof h);
     if (h.header_crc != header_crc(h)) throw StreamError("corrupt record header (CRC mismatch)", at);
     if (h.payload_size > options_.max_payload)
-        throw StreamError("record claims a payload of " + std::to_string(h.payload_size) + " bytes, above the cap of " +
-                              std::to_string(options_.max_payload),
+        throw StreamError("record claims a payload of " + std::to_string(h.payload_size) +
+                              " bytes, above the cap of " + std::to_string(options_.max_payload),
                           at);
     const std::uint64_t total = sizeof(RecordHeader) + padded(h.payload_size);
     const std::size_t have = source_->ensure(static_cast<std::size_t>(total));
@@ -106,11 +109,12 @@ const Record* Reader::next() {
 void Reader::check_record(const Record& r) {
     const RecordHeader& h = r.header;
     if (h.sequence != records_)
-        throw StreamError("record sequence " + std::to_string(h.sequence) + ", expected " + std::to_string(records_) +
-                              ": records were lost, repeated or reordered",
+        throw StreamError("record sequence " + std::to_string(h.sequence) + ", expected " +
+                              std::to_string(records_) + ": records were lost, repeated or reordered",
                           r.offset);
     if (!is_known(h.type) && !is_ancillary(h.type))
-        throw StreamError("unknown critical record type " + hex(h.type) + " (written by a newer slamfuse?)", r.offset);
+        throw StreamError("unknown critical record type " + hex(h.type) + " (written by a newer slamfuse?)",
+                          r.offset);
     if ((h.flags & kFlagPayloadCrc) && options_.verify_payload_crc &&
         crc32c(r.payload.data(), r.payload.size()) != h.payload_crc)
         throw StreamError("corrupt " + type_name(h.type) + " payload (CRC mismatch)", r.offset);
@@ -144,8 +148,8 @@ void Reader::check_record(const Record& r) {
     }
     default:
         if (is_sensor_data(h.type) && !sensors_.contains(h.sensor_id))
-            throw StreamError(type_name(h.type) + " record of undeclared sensor " + std::to_string(h.sensor_id),
-                              r.offset);
+            throw StreamError(
+                type_name(h.type) + " record of undeclared sensor " + std::to_string(h.sensor_id), r.offset);
     }
 }
 

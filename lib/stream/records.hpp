@@ -33,7 +33,14 @@ enum class SensorKind { Camera, Depth, StereoPair, Lidar, Imu, GroundTruth, Esti
 std::string to_string(SensorKind kind);
 SensorKind sensor_kind_from_string(const std::string& name); // throws std::invalid_argument
 
-enum class PixelFormat : std::uint32_t { Mono8 = 1, Mono16 = 2, Rgb8 = 3, Bgr8 = 4, Depth16 = 5, Depth32F = 6 };
+enum class PixelFormat : std::uint32_t {
+    Mono8 = 1,
+    Mono16 = 2,
+    Rgb8 = 3,
+    Bgr8 = 4,
+    Depth16 = 5,
+    Depth32F = 6
+};
 std::string to_string(PixelFormat format);
 PixelFormat pixel_format_from_string(const std::string& name);
 std::uint32_t bytes_per_pixel(PixelFormat format);
@@ -49,12 +56,12 @@ struct SensorInfo {
     // Camera and depth.
     std::uint32_t width = 0, height = 0;
     PixelFormat format = PixelFormat::Mono8;
-    std::string camera_model;              // "pinhole"
-    std::array<double, 4> intrinsics{};    // fx, fy, cx, cy in pixels
-    std::string distortion_model;          // "radtan" (k1 k2 p1 p2 [k3]), "equidistant", "none"
+    std::string camera_model;           // "pinhole"
+    std::array<double, 4> intrinsics{}; // fx, fy, cx, cy in pixels
+    std::string distortion_model;       // "radtan" (k1 k2 p1 p2 [k3]), "equidistant", "none"
     std::vector<double> distortion;
-    double depth_scale = 0;                // raw depth units per metre (TUM: 5000)
-    std::vector<std::uint16_t> members;    // stereo pair: {left, right}; depth: {registered camera}
+    double depth_scale = 0;             // raw depth units per metre (TUM: 5000)
+    std::vector<std::uint16_t> members; // stereo pair: {left, right}; depth: {registered camera}
     // LiDAR.
     std::uint32_t beams = 0;
     double fov_up_deg = 0, fov_down_deg = 0;
@@ -85,7 +92,17 @@ struct Perturbation {
     bool operator==(const Perturbation&) const = default;
 };
 
-enum class EventKind { Initialised, TrackingLost, Relocalised, LoopClosed, Keyframe, Crashed, Timeout, Restarted, Error };
+enum class EventKind {
+    Initialised,
+    TrackingLost,
+    Relocalised,
+    LoopClosed,
+    Keyframe,
+    Crashed,
+    Timeout,
+    Restarted,
+    Error
+};
 std::string to_string(EventKind kind);
 EventKind event_kind_from_string(const std::string& name);
 
@@ -105,7 +122,7 @@ struct Metric {
 struct Timing {
     std::int64_t wall_ns = 0;
     std::int64_t cpu_ns = 0;
-    std::int64_t transport_ns = 0;  // moving the frame to and from an external process
+    std::int64_t transport_ns = 0;   // moving the frame to and from an external process
     std::int64_t peak_rss_bytes = 0; // of the algorithm's process so far
     bool operator==(const Timing&) const = default;
 };
@@ -208,7 +225,9 @@ template <class T> struct RecordTypeOf;
 template <> struct RecordTypeOf<StreamInfo> { static constexpr RecordType value = RecordType::StreamInfo; };
 template <> struct RecordTypeOf<SensorInfo> { static constexpr RecordType value = RecordType::SensorInfo; };
 template <> struct RecordTypeOf<Provenance> { static constexpr RecordType value = RecordType::Provenance; };
-template <> struct RecordTypeOf<Perturbation> { static constexpr RecordType value = RecordType::Perturbation; };
+template <> struct RecordTypeOf<Perturbation> {
+    static constexpr RecordType value = RecordType::Perturbation;
+};
 template <> struct RecordTypeOf<Event> { static constexpr RecordType value = RecordType::Event; };
 template <> struct RecordTypeOf<Metric> { static constexpr RecordType value = RecordType::Metric; };
 template <> struct RecordTypeOf<Timing> { static constexpr RecordType value = RecordType::Timing; };

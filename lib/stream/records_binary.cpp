@@ -30,18 +30,20 @@ void expect_type(const Record& r, std::initializer_list<RecordType> types, const
     throw StreamError("decoding a " + type_name(r.header.type) + " record as " + what, r.offset);
 }
 
-bool valid_format(std::uint32_t f) { return f >= 1 && f <= 6; }
+bool valid_format(std::uint32_t f) {
+    return f >= 1 && f <= 6;
+}
 
 template <class Element>
 std::span<const Element> elements(const Record& r, const CloudHeaderWire& h, const char* what) {
     if (h.point_size != sizeof(Element))
-        throw StreamError(std::string(what) + " element size " + std::to_string(h.point_size) + ", expected " +
-                              std::to_string(sizeof(Element)),
+        throw StreamError(std::string(what) + " element size " + std::to_string(h.point_size) +
+                              ", expected " + std::to_string(sizeof(Element)),
                           r.offset);
     const std::uint64_t room = (r.payload.size() - sizeof(CloudHeaderWire)) / sizeof(Element);
     if (h.count != room || sizeof(CloudHeaderWire) + h.count * sizeof(Element) != r.payload.size())
-        throw StreamError(std::string(what) + " claims " + std::to_string(h.count) + " elements but the payload holds " +
-                              std::to_string(room),
+        throw StreamError(std::string(what) + " claims " + std::to_string(h.count) +
+                              " elements but the payload holds " + std::to_string(room),
                           r.offset);
     const auto* first = r.payload.data() + sizeof(CloudHeaderWire);
     if (reinterpret_cast<std::uintptr_t>(first) % alignof(Element) != 0)
@@ -76,25 +78,30 @@ template <> Image decode<Image>(const Record& r) {
     const auto format = static_cast<PixelFormat>(h.format);
     const std::uint64_t row = std::uint64_t{h.width} * bytes_per_pixel(format);
     if (h.stride < row)
-        throw StreamError("image stride " + std::to_string(h.stride) + " is less than a row of " + std::to_string(row) +
-                              " bytes",
+        throw StreamError("image stride " + std::to_string(h.stride) + " is less than a row of " +
+                              std::to_string(row) + " bytes",
                           r.offset);
     if (sizeof(ImageHeaderWire) + std::uint64_t{h.stride} * h.height != r.payload.size())
-        throw StreamError("image of " + std::to_string(h.width) + "x" + std::to_string(h.height) + " (stride " +
-                              std::to_string(h.stride) + ") does not fill its " +
+        throw StreamError("image of " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                              " (stride " + std::to_string(h.stride) + ") does not fill its " +
                               std::to_string(r.payload.size()) + "-byte payload",
                           r.offset);
-    return {h.width,     h.height, h.stride, format, h.depth_scale,
-            reinterpret_cast<const std::uint8_t*>(r.payload.data() + sizeof(ImageHeaderWire))};
+    return {h.width,       h.height,
+            h.stride,      format,
+            h.depth_scale, reinterpret_cast<const std::uint8_t*>(r.payload.data() + sizeof(ImageHeaderWire))};
 }
 
-Payload encode(const PointCloud& cloud) { return encode_elements(cloud.points); }
+Payload encode(const PointCloud& cloud) {
+    return encode_elements(cloud.points);
+}
 template <> PointCloud decode<PointCloud>(const Record& r) {
     expect_type(r, {RecordType::PointCloud}, "point cloud");
     return {elements<Point>(r, wire_of<CloudHeaderWire>(r, "point cloud"), "point cloud")};
 }
 
-Payload encode(const ImuBatch& batch) { return encode_elements(batch.samples); }
+Payload encode(const ImuBatch& batch) {
+    return encode_elements(batch.samples);
+}
 template <> ImuBatch decode<ImuBatch>(const Record& r) {
     expect_type(r, {RecordType::Imu}, "imu batch");
     return {elements<ImuSample>(r, wire_of<ImuHeaderWire>(r, "imu batch"), "imu batch")};
@@ -102,8 +109,10 @@ template <> ImuBatch decode<ImuBatch>(const Record& r) {
 
 Payload encode(const PoseRecord& p) {
     PoseWire w{};
-    for (int i = 0; i < 3; ++i) w.t[i] = p.pose.t[i];
-    for (int i = 0; i < 4; ++i) w.q[i] = p.pose.q[i];
+    for (int i = 0; i < 3; ++i)
+        w.t[i] = p.pose.t[i];
+    for (int i = 0; i < 4; ++i)
+        w.q[i] = p.pose.q[i];
     w.flags = p.flags;
     return {bytes_of(w), {}};
 }
@@ -111,8 +120,10 @@ template <> PoseRecord decode<PoseRecord>(const Record& r) {
     expect_type(r, {RecordType::GroundTruthPose, RecordType::EstimatedPose}, "pose");
     const auto w = wire_of<PoseWire>(r, "pose");
     PoseRecord p;
-    for (int i = 0; i < 3; ++i) p.pose.t[i] = w.t[i];
-    for (int i = 0; i < 4; ++i) p.pose.q[i] = w.q[i];
+    for (int i = 0; i < 3; ++i)
+        p.pose.t[i] = w.t[i];
+    for (int i = 0; i < 4; ++i)
+        p.pose.q[i] = w.q[i];
     p.flags = w.flags;
     return p;
 }
@@ -127,7 +138,9 @@ struct EndWire {
 };
 } // namespace
 
-Payload encode(const Timing& t) { return {bytes_of(TimingWire{t.wall_ns, t.cpu_ns, t.transport_ns, t.peak_rss_bytes}), {}}; }
+Payload encode(const Timing& t) {
+    return {bytes_of(TimingWire{t.wall_ns, t.cpu_ns, t.transport_ns, t.peak_rss_bytes}), {}};
+}
 template <> Timing decode<Timing>(const Record& r) {
     expect_type(r, {RecordType::Timing}, "timing");
     const auto w = wire_of<TimingWire>(r, "timing");

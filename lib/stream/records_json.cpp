@@ -49,7 +49,9 @@ template <class T> void take(const json& j, const char* key, T& value) {
     if (auto it = j.find(key); it != j.end()) it->get_to(value);
 }
 
-json pose_json(const Pose& p) { return {{"t", p.t}, {"q", p.q}}; }
+json pose_json(const Pose& p) {
+    return {{"t", p.t}, {"q", p.q}};
+}
 Pose pose_from(const json& j) {
     Pose p;
     take(j, "t", p.t);
@@ -78,32 +80,38 @@ template <> StreamInfo decode<StreamInfo>(const Record& r) {
     });
 }
 
+// The optional fields of a sensor description, listed once for writing and reading. A field is
+// written only when it differs from its default (every default here is the type's zero value).
+template <class Sensor, class Visit> void optional_fields(Sensor& s, Visit&& visit) {
+    visit("rate_hz", s.rate_hz);
+    visit("width", s.width);
+    visit("height", s.height);
+    visit("camera_model", s.camera_model);
+    visit("intrinsics", s.intrinsics);
+    visit("distortion_model", s.distortion_model);
+    visit("distortion", s.distortion);
+    visit("depth_scale", s.depth_scale);
+    visit("members", s.members);
+    visit("beams", s.beams);
+    visit("fov_up_deg", s.fov_up_deg);
+    visit("fov_down_deg", s.fov_down_deg);
+    visit("min_range", s.min_range);
+    visit("max_range", s.max_range);
+    visit("gyro_noise", s.gyro_noise);
+    visit("gyro_random_walk", s.gyro_random_walk);
+    visit("accel_noise", s.accel_noise);
+    visit("accel_random_walk", s.accel_random_walk);
+    visit("reference", s.reference);
+    visit("algorithm", s.algorithm);
+    visit("extra", s.extra);
+}
+
 Payload encode(const SensorInfo& s) {
     const SensorInfo d;
     json j = {{"id", s.id}, {"kind", to_string(s.kind)}, {"name", s.name}};
-    put(j, "rate_hz", s.rate_hz);
     if (!(s.T_body_sensor == d.T_body_sensor)) j["T_body_sensor"] = pose_json(s.T_body_sensor);
-    put(j, "width", s.width);
-    put(j, "height", s.height);
     if (s.width != 0 || s.format != d.format) j["format"] = to_string(s.format);
-    put(j, "camera_model", s.camera_model);
-    put(j, "intrinsics", s.intrinsics);
-    put(j, "distortion_model", s.distortion_model);
-    put(j, "distortion", s.distortion);
-    put(j, "depth_scale", s.depth_scale);
-    put(j, "members", s.members);
-    put(j, "beams", s.beams);
-    put(j, "fov_up_deg", s.fov_up_deg);
-    put(j, "fov_down_deg", s.fov_down_deg);
-    put(j, "min_range", s.min_range);
-    put(j, "max_range", s.max_range);
-    put(j, "gyro_noise", s.gyro_noise);
-    put(j, "gyro_random_walk", s.gyro_random_walk);
-    put(j, "accel_noise", s.accel_noise);
-    put(j, "accel_random_walk", s.accel_random_walk);
-    put(j, "reference", s.reference);
-    put(j, "algorithm", s.algorithm);
-    put(j, "extra", s.extra);
+    optional_fields(s, [&](const char* key, const auto& value) { put(j, key, value); });
     return text_payload(j);
 }
 template <> SensorInfo decode<SensorInfo>(const Record& r) {
@@ -112,35 +120,16 @@ template <> SensorInfo decode<SensorInfo>(const Record& r) {
         s.id = j.at("id").get<std::uint16_t>();
         s.kind = sensor_kind_from_string(j.at("kind").get<std::string>());
         take(j, "name", s.name);
-        take(j, "rate_hz", s.rate_hz);
         if (j.contains("T_body_sensor")) s.T_body_sensor = pose_from(j.at("T_body_sensor"));
-        take(j, "width", s.width);
-        take(j, "height", s.height);
         if (j.contains("format")) s.format = pixel_format_from_string(j.at("format").get<std::string>());
-        take(j, "camera_model", s.camera_model);
-        take(j, "intrinsics", s.intrinsics);
-        take(j, "distortion_model", s.distortion_model);
-        take(j, "distortion", s.distortion);
-        take(j, "depth_scale", s.depth_scale);
-        take(j, "members", s.members);
-        take(j, "beams", s.beams);
-        take(j, "fov_up_deg", s.fov_up_deg);
-        take(j, "fov_down_deg", s.fov_down_deg);
-        take(j, "min_range", s.min_range);
-        take(j, "max_range", s.max_range);
-        take(j, "gyro_noise", s.gyro_noise);
-        take(j, "gyro_random_walk", s.gyro_random_walk);
-        take(j, "accel_noise", s.accel_noise);
-        take(j, "accel_random_walk", s.accel_random_walk);
-        take(j, "reference", s.reference);
-        take(j, "algorithm", s.algorithm);
-        take(j, "extra", s.extra);
+        optional_fields(s, [&](const char* key, auto& value) { take(j, key, value); });
         return s;
     });
 }
 
 Payload encode(const Provenance& p) {
-    return text_payload({{"tool", p.tool}, {"version", p.version}, {"args", p.args}, {"started_utc", p.started_utc}});
+    return text_payload(
+        {{"tool", p.tool}, {"version", p.version}, {"args", p.args}, {"started_utc", p.started_utc}});
 }
 template <> Provenance decode<Provenance>(const Record& r) {
     return guarded(r, RecordType::Provenance, [](const json& j) {
@@ -153,7 +142,9 @@ template <> Provenance decode<Provenance>(const Record& r) {
     });
 }
 
-Payload encode(const Perturbation& p) { return text_payload({{"rule", p.rule}, {"kind", p.kind}, {"params", p.params}}); }
+Payload encode(const Perturbation& p) {
+    return text_payload({{"rule", p.rule}, {"kind", p.kind}, {"params", p.params}});
+}
 template <> Perturbation decode<Perturbation>(const Record& r) {
     return guarded(r, RecordType::Perturbation, [](const json& j) {
         Perturbation p;
@@ -164,7 +155,9 @@ template <> Perturbation decode<Perturbation>(const Record& r) {
     });
 }
 
-Payload encode(const Event& e) { return text_payload({{"kind", to_string(e.kind)}, {"message", e.message}}); }
+Payload encode(const Event& e) {
+    return text_payload({{"kind", to_string(e.kind)}, {"message", e.message}});
+}
 template <> Event decode<Event>(const Record& r) {
     return guarded(r, RecordType::Event, [](const json& j) {
         Event e;
@@ -175,7 +168,9 @@ template <> Event decode<Event>(const Record& r) {
 }
 
 // Metric values keep their order: [["ape", 0.1], ["rpe", 0.02]].
-Payload encode(const Metric& m) { return text_payload({{"values", m.values}}); }
+Payload encode(const Metric& m) {
+    return text_payload({{"values", m.values}});
+}
 template <> Metric decode<Metric>(const Record& r) {
     return guarded(r, RecordType::Metric, [](const json& j) {
         Metric m;

@@ -64,7 +64,8 @@ Buffer allocate(std::size_t bytes) {
 class BlockSource final : public Source {
   public:
     BlockSource(int fd, std::size_t block_size)
-        : fd_(fd), capacity_(padded(std::max<std::size_t>(block_size, kAlignment))), buffer_(allocate(capacity_)) {
+        : fd_(fd), capacity_(padded(std::max<std::size_t>(block_size, kAlignment))),
+          buffer_(allocate(capacity_)) {
         raise_pipe_size(fd);
     }
     std::size_t ensure(std::size_t n) override {
@@ -117,7 +118,9 @@ class BlockSource final : public Source {
 
 } // namespace
 
-void Source::copy(void* out, std::size_t n) const { std::memcpy(out, data(), n); }
+void Source::copy(void* out, std::size_t n) const {
+    std::memcpy(out, data(), n);
+}
 
 std::unique_ptr<Source> open_source(int fd, bool allow_mmap, std::size_t block_size) {
     struct stat st {};
@@ -138,7 +141,8 @@ void raise_pipe_size(int fd, int bytes) {
 void prefault(std::span<const std::byte> bytes) {
     constexpr std::size_t kPage = 4096;
     volatile std::byte sink{};
-    for (std::size_t i = 0; i < bytes.size(); i += kPage) sink = bytes[i];
+    for (std::size_t i = 0; i < bytes.size(); i += kPage)
+        sink = bytes[i];
     if (!bytes.empty()) sink = bytes.back();
     (void)sink;
 }

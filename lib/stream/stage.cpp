@@ -5,7 +5,8 @@
 namespace slamfuse::stream {
 
 void StageOutput::forward(const Record& record) {
-    if (pending_ && record.type() != RecordType::StreamInfo && record.type() != RecordType::Provenance) writer();
+    if (pending_ && record.type() != RecordType::StreamInfo && record.type() != RecordType::Provenance)
+        writer();
     writer_.forward(record);
 }
 
@@ -17,10 +18,13 @@ Writer& StageOutput::writer() {
     return writer_;
 }
 
-void StageOutput::finish() { writer().finish(); }
+void StageOutput::finish() {
+    writer().finish();
+}
 
 void forward_all(Reader& reader, StageOutput& output) {
-    while (const Record* r = reader.next()) output.forward(*r);
+    while (const Record* r = reader.next())
+        output.forward(*r);
     output.finish();
 }
 

@@ -85,19 +85,23 @@ std::string to_text(const StreamSummary& s) {
     if (!s.info.sequence.empty()) o << " / " << s.info.sequence;
     o << "\n";
     if (!s.info.source.empty()) o << "source    " << s.info.source << "\n";
-    for (const auto& [k, v] : s.info.extra) o << "info      " << k << " = " << v << "\n";
+    for (const auto& [k, v] : s.info.extra)
+        o << "info      " << k << " = " << v << "\n";
     for (const auto& p : s.provenance) {
         o << "stage     " << p.tool << " " << p.version;
-        for (const auto& a : p.args) o << " " << a;
+        for (const auto& a : p.args)
+            o << " " << a;
         o << "\n";
     }
     o << "sensors   " << s.sensors.size() << "\n";
-    for (const auto& [id, sensor] : s.sensors) o << sensor_line(sensor) << "\n";
+    for (const auto& [id, sensor] : s.sensors)
+        o << sensor_line(sensor) << "\n";
     o << "records   " << s.records << " in " << s.frames << " frames\n";
     for (const auto& [key, c] : s.counts) {
         char line[160];
-        std::snprintf(line, sizeof line, "  %-20s %-16s %10llu records %14llu bytes\n", type_name(key.first).c_str(),
-                      sensor_name(s, key.second).c_str(), static_cast<unsigned long long>(c.records),
+        std::snprintf(line, sizeof line, "  %-20s %-16s %10llu records %14llu bytes\n",
+                      type_name(key.first).c_str(), sensor_name(s, key.second).c_str(),
+                      static_cast<unsigned long long>(c.records),
                       static_cast<unsigned long long>(c.payload_bytes));
         o << line;
     }
@@ -120,7 +124,8 @@ std::string to_json(const StreamSummary& s) {
                            reinterpret_cast<const char*>(p.head.data() + p.head.size()));
     };
     json sensors = json::array();
-    for (const auto& [id, sensor] : s.sensors) sensors.push_back(as_json(encode(sensor)));
+    for (const auto& [id, sensor] : s.sensors)
+        sensors.push_back(as_json(encode(sensor)));
     json counts = json::array();
     for (const auto& [key, c] : s.counts)
         counts.push_back({{"type", type_name(key.first)},
@@ -128,7 +133,8 @@ std::string to_json(const StreamSummary& s) {
                           {"records", c.records},
                           {"payload_bytes", c.payload_bytes}});
     json provenance = json::array();
-    for (const auto& p : s.provenance) provenance.push_back(as_json(encode(p)));
+    for (const auto& p : s.provenance)
+        provenance.push_back(as_json(encode(p)));
     json j = {{"schema", "slamfuse.info/1"},
               {"version", std::to_string(kVersionMajor) + "." + std::to_string(s.version_minor)},
               {"bytes", s.good_bytes},
@@ -142,7 +148,8 @@ std::string to_json(const StreamSummary& s) {
               {"complete", s.complete},
               {"last_good_offset", s.good_bytes}};
     if (s.has_stamps)
-        j["time"] = {{"first_ns", s.first_stamp_ns}, {"last_ns", s.last_stamp_ns},
+        j["time"] = {{"first_ns", s.first_stamp_ns},
+                     {"last_ns", s.last_stamp_ns},
                      {"span_s", (s.last_stamp_ns - s.first_stamp_ns) * 1e-9}};
     if (!s.error.empty()) j["error"] = s.error;
     return j.dump(2) + "\n";

@@ -6,9 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 #include <sys/sendfile.h>
 #include <sys/uio.h>
-#include <stdexcept>
 #include <system_error>
 #include <unistd.h>
 
@@ -27,8 +27,12 @@ template <class T> std::span<const std::byte> bytes_of(const T& value) {
 
 } // namespace
 
-std::uint32_t header_crc(const RecordHeader& h) { return crc32c(&h, offsetof(RecordHeader, header_crc)); }
-std::uint32_t header_crc(const FileHeader& h) { return crc32c(&h, offsetof(FileHeader, crc)); }
+std::uint32_t header_crc(const RecordHeader& h) {
+    return crc32c(&h, offsetof(RecordHeader, header_crc));
+}
+std::uint32_t header_crc(const FileHeader& h) {
+    return crc32c(&h, offsetof(FileHeader, crc));
+}
 
 FileHeader make_file_header() {
     FileHeader h{};
@@ -76,7 +80,9 @@ void Writer::write(RecordType type, const RecordMeta& meta, const Payload& paylo
     emit(make_header(type, meta, sequence_, head, payload.body, options_.payload_crc), head, payload.body);
 }
 
-void Writer::write(const SensorInfo& sensor) { write(RecordMeta{sensor.id, kNoFrame, 0}, sensor); }
+void Writer::write(const SensorInfo& sensor) {
+    write(RecordMeta{sensor.id, kNoFrame, 0}, sensor);
+}
 
 void Writer::forward(const Record& record) {
     RecordHeader h = record.header;
@@ -134,7 +140,9 @@ void Writer::emit(RecordHeader h, std::span<const std::byte> head, std::span<con
     write_all({bytes_of(h), head, body, padding_for(payload)});
 }
 
-void Writer::append(std::span<const std::byte> bytes) { buffer_.insert(buffer_.end(), bytes.begin(), bytes.end()); }
+void Writer::append(std::span<const std::byte> bytes) {
+    buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
+}
 
 void Writer::flush() {
     if (buffer_.empty()) return;

@@ -12,8 +12,8 @@ namespace slamfuse::stream {
 struct Record;
 
 struct WriterOptions {
-    bool payload_crc = true;              // CRC-32C of every payload this writer encodes
-    std::size_t buffer_size = 1u << 20;   // small records are gathered; large payloads go out directly
+    bool payload_crc = true;            // CRC-32C of every payload this writer encodes
+    std::size_t buffer_size = 1u << 20; // small records are gathered; large payloads go out directly
 };
 
 /// Writes a stream to a file descriptor. The file header goes out at construction; finish() writes

@@ -33,7 +33,8 @@ TEST_CASE("info describes a complete stream: sensors, counts, time span, status"
     CHECK(r.out.find("dataset   sample / seq-01") != std::string::npos);
     CHECK(r.out.find("stage     stream-fixture 0 make") != std::string::npos);
     // Frames are 100 ms apart from 1e18 ns: the span is printed to the nanosecond.
-    CHECK(r.out.find("time      1000000000.000000000 .. 1000000000.200000000 s (0.200000000 s)") != std::string::npos);
+    CHECK(r.out.find("time      1000000000.000000000 .. 1000000000.200000000 s (0.200000000 s)") !=
+          std::string::npos);
     CHECK(r.out.find("status    complete") != std::string::npos);
 }
 
@@ -72,16 +73,19 @@ TEST_CASE("a truncated stream: report up to the last good record, one error line
     const auto r = sh("head -c " + std::to_string(size - 128) + " " + s + " | " + kConvert + " info");
     CHECK(r.exit_code == 3);
     CHECK(r.out.find("records   22 in 3 frames") != std::string::npos);
-    CHECK(r.out.find("TRUNCATED: last good record ends at byte " + std::to_string(size - 128)) != std::string::npos);
-    CHECK(r.err == "slam-convert: error: truncated stream: it ends after 22 records without an end record (at byte " +
-                       std::to_string(size - 128) + ")\n");
+    CHECK(r.out.find("TRUNCATED: last good record ends at byte " + std::to_string(size - 128)) !=
+          std::string::npos);
+    CHECK(r.err ==
+          "slam-convert: error: truncated stream: it ends after 22 records without an end record (at byte " +
+              std::to_string(size - 128) + ")\n");
     const auto inside = sh("head -c 1000 " + s + " | " + kConvert + " info");
     CHECK(inside.exit_code == 3);
     CHECK(inside.err.find("slam-convert: error: truncated sensor-info record") == 0);
 }
 
 TEST_CASE("not a stream: empty input, text, wrong magic: exit 3 with one line") {
-    for (const std::string input : {"printf ''", "printf 'timestamp tx ty tz\\n1 2 3 4\\n'", "head -c 5000 /dev/urandom"}) {
+    for (const std::string input :
+         {"printf ''", "printf 'timestamp tx ty tz\\n1 2 3 4\\n'", "head -c 5000 /dev/urandom"}) {
         CAPTURE(input);
         const auto r = sh(input + " | " + kConvert + " info");
         CHECK(r.exit_code == 3);
@@ -125,8 +129,9 @@ TEST_CASE("binary streams are refused on a terminal unless --force") {
 }
 
 TEST_CASE("a reader that goes away ends the writer quietly with 0") {
-    const auto r = sh("set -o pipefail; " + kFixture +
-                      " make --frames 300 --width 640 --height 480 --points 20000 | head -c 1000 > /dev/null");
+    const auto r =
+        sh("set -o pipefail; " + kFixture +
+           " make --frames 300 --width 640 --height 480 --points 20000 | head -c 1000 > /dev/null");
     CHECK(r.exit_code == 0);
     CHECK(r.err.empty());
 }
@@ -135,7 +140,8 @@ TEST_CASE("a stage reading a truncated stream passes every good record on, and i
     const auto s = make_stream("--frames 3 --no-end");
     const auto r = sh(kFixture + " forward < " + s + " | " + kConvert + " info");
     CHECK(r.exit_code == 3); // info sees the truncated forward output
-    CHECK(r.out.find("records   23 in 3 frames") != std::string::npos); // 22 forwarded + the stage's provenance
+    CHECK(r.out.find("records   23 in 3 frames") !=
+          std::string::npos); // 22 forwarded + the stage's provenance
     const auto forward = sh(kFixture + " forward < " + s + " > /dev/null");
     CHECK(forward.exit_code == 3);
     CHECK(forward.err.find("stream-fixture: error: truncated stream") == 0);

@@ -15,12 +15,15 @@
 namespace slamfuse::test {
 
 enum class ReadPath { Mapped, Pipe };
-inline std::string name(ReadPath p) { return p == ReadPath::Mapped ? "mmap" : "pipe"; }
+inline std::string name(ReadPath p) {
+    return p == ReadPath::Mapped ? "mmap" : "pipe";
+}
 inline constexpr ReadPath kReadPaths[] = {ReadPath::Mapped, ReadPath::Pipe};
 
 /// Calls f(reader) with a Reader over `bytes` read through `path`.
 template <class F>
-void with_reader(const std::vector<std::byte>& bytes, ReadPath path, F&& f, stream::ReaderOptions options = {}) {
+void with_reader(const std::vector<std::byte>& bytes, ReadPath path, F&& f,
+                 stream::ReaderOptions options = {}) {
     std::signal(SIGPIPE, SIG_IGN);
     if (path == ReadPath::Mapped) {
         static const std::string file = temp_dir() + "/stream.slf"; // rewritten for every call

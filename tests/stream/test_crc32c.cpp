@@ -6,7 +6,8 @@
 using slamfuse::stream::crc32c;
 
 TEST_CASE("crc32c matches the published check values") {
-    // Check value of CRC-32C (Castagnoli) from the CRC catalogue; RFC 3720 B.4 vectors for 32 zero / 0xFF bytes.
+    // Check value of CRC-32C (Castagnoli) from the CRC catalogue; RFC 3720 B.4 vectors for 32 zero / 0xFF
+    // bytes.
     const std::string nine = "123456789";
     CHECK(crc32c(nine.data(), nine.size()) == 0xE3069283u);
     const std::string zeros(32, '\0'), ones(32, '\xFF');

@@ -29,7 +29,8 @@ Outcome read_all(const std::vector<std::byte>& bytes, ReadPath path, ReaderOptio
         bytes, path,
         [&](Reader& reader) {
             try {
-                while (reader.next()) ++o.records;
+                while (reader.next())
+                    ++o.records;
             } catch (const StreamError& e) {
                 o.failed = true;
                 o.error_offset = e.offset();
@@ -50,7 +51,9 @@ template <class T> T get(const std::vector<std::byte>& bytes, std::size_t at) {
     return v;
 }
 // Recompute a record header's CRC (bytes [0, 60) at `at`) after editing it.
-void reseal(std::vector<std::byte>& bytes, std::size_t at) { put(bytes, at + 60, crc32c(bytes.data() + at, 60)); }
+void reseal(std::vector<std::byte>& bytes, std::size_t at) {
+    put(bytes, at + 60, crc32c(bytes.data() + at, 60));
+}
 
 const test::SampleSpec kSmall{2, 4, 2, 3, 2, 100'000'000};
 
@@ -73,11 +76,12 @@ TEST_CASE("truncation at every record boundary and inside every record: good rec
     // Every byte of the file header, and for every record: its start, inside its header, the start of
     // its payload, inside the payload, and its last byte.
     std::vector<std::size_t> cuts;
-    for (std::size_t c = 0; c <= 64; ++c) cuts.push_back(c);
+    for (std::size_t c = 0; c <= 64; ++c)
+        cuts.push_back(c);
     for (std::size_t i = 0; i < offsets.size(); ++i) {
         const std::size_t begin = offsets[i], end = i + 1 < offsets.size() ? offsets[i + 1] : bytes.size();
-        for (std::size_t c : {begin, begin + 1, begin + 31, begin + 63, begin + 64, begin + 65, (begin + 64 + end) / 2,
-                              end - 1})
+        for (std::size_t c : {begin, begin + 1, begin + 31, begin + 63, begin + 64, begin + 65,
+                              (begin + 64 + end) / 2, end - 1})
             if (c < bytes.size()) cuts.push_back(c);
     }
     ReaderOptions small_blocks; // also makes records straddle block reads on the pipe path
@@ -86,7 +90,8 @@ TEST_CASE("truncation at every record boundary and inside every record: good rec
         CAPTURE(test::name(path));
         for (std::size_t cut : cuts) {
             CAPTURE(cut);
-            const std::vector<std::byte> part(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut));
+            const std::vector<std::byte> part(bytes.begin(),
+                                              bytes.begin() + static_cast<std::ptrdiff_t>(cut));
             const Outcome o = read_all(part, path, small_blocks);
             REQUIRE(o.failed);
             CHECK_FALSE(o.complete);
@@ -153,10 +158,12 @@ TEST_CASE("bad starts: empty, garbage, wrong magic, text-mode mangling, unknown 
     expect({}, "empty");
     std::mt19937 rng(7);
     std::vector<std::byte> garbage(10000);
-    for (auto& b : garbage) b = static_cast<std::byte>(rng());
+    for (auto& b : garbage)
+        b = static_cast<std::byte>(rng());
     expect(garbage, "bad magic");
     const std::string text = "timestamp tx ty tz qx qy qz qw\n1.0 0 0 0 0 0 0 1\n";
-    expect({reinterpret_cast<const std::byte*>(text.data()), reinterpret_cast<const std::byte*>(text.data() + text.size())},
+    expect({reinterpret_cast<const std::byte*>(text.data()),
+            reinterpret_cast<const std::byte*>(text.data() + text.size())},
            "bad magic");
     auto mangled = good; // CR LF -> LF, as a text-mode copy does
     mangled.erase(mangled.begin() + 4);
@@ -217,7 +224,8 @@ TEST_CASE("lost, repeated or reordered records are caught by their sequence numb
     const auto offsets = test::record_offsets(good);
     // Cut record 9 out: record 10 then arrives where 9 was expected.
     auto lost = good;
-    lost.erase(lost.begin() + static_cast<std::ptrdiff_t>(offsets[9]), lost.begin() + static_cast<std::ptrdiff_t>(offsets[10]));
+    lost.erase(lost.begin() + static_cast<std::ptrdiff_t>(offsets[9]),
+               lost.begin() + static_cast<std::ptrdiff_t>(offsets[10]));
     for (auto path : test::kReadPaths) {
         const Outcome o = read_all(lost, path);
         CHECK(o.failed);
@@ -291,7 +299,8 @@ TEST_CASE("unknown ancillary records are returned; unknown critical records are 
             const Record* r = reader.next();
             REQUIRE(r);
             CHECK(r->header.type == 0x8F01u);
-            CHECK(std::string(reinterpret_cast<const char*>(r->payload.data()), r->payload.size()) == "from the future");
+            CHECK(std::string(reinterpret_cast<const char*>(r->payload.data()), r->payload.size()) ==
+                  "from the future");
             CHECK(reader.next() == nullptr);
             CHECK(reader.complete());
         });

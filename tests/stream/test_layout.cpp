@@ -13,7 +13,8 @@ TEST_CASE("every record and payload starts on a 64-byte boundary, on both paths"
     const test::SampleSpec spec{3, 13, 7, 5, 3, 100'000'000}; // odd sizes: payloads need padding
     const auto bytes = test::sample_bytes(spec);
     CHECK(bytes.size() % 64 == 0);
-    for (auto offset : test::record_offsets(bytes)) CHECK(offset % 64 == 0);
+    for (auto offset : test::record_offsets(bytes))
+        CHECK(offset % 64 == 0);
     for (auto path : test::kReadPaths) {
         CAPTURE(test::name(path));
         test::with_reader(bytes, path, [](Reader& reader) {
@@ -38,7 +39,8 @@ TEST_CASE("a mapped stream hands out views into the mapping that stay valid") {
             }
         REQUIRE(images.size() == spec.frames);
         for (std::uint32_t f = 0; f < spec.frames; ++f) {
-            // The pixels of every frame are still readable after the reader moved on: they are the file's bytes.
+            // The pixels of every frame are still readable after the reader moved on: they are the file's
+            // bytes.
             CHECK(std::memcmp(images[f].data, bytes.data() + offsets[f] + 128, images[f].data_size()) == 0);
             for (std::uint32_t y = 0; y < spec.height; ++y)
                 for (std::uint32_t x = 0; x < spec.width; ++x)
@@ -59,7 +61,8 @@ TEST_CASE("a regular file read from a non-zero offset is mapped from there") {
         Reader reader(fd);
         CHECK(reader.mapped());
         std::uint64_t n = 0;
-        while (reader.next()) ++n;
+        while (reader.next())
+            ++n;
         CHECK(n == test::sample_records(test::SampleSpec{}));
     }
     // The descriptor is left just past the stream, as a reading tool would leave it.

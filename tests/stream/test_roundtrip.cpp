@@ -100,7 +100,8 @@ template <RecordType Type, PixelFormat Format> struct ImageCase {
     static constexpr std::uint32_t kW = 13, kH = 5, kStride = 13 * 4 + 8; // rows padded beyond the pixels
     static std::vector<std::uint8_t> pixels() {
         std::vector<std::uint8_t> p(kStride * kH);
-        for (std::size_t i = 0; i < p.size(); ++i) p[i] = static_cast<std::uint8_t>(i * 31 + 7);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            p[i] = static_cast<std::uint8_t>(i * 31 + 7);
         return p;
     }
     static void write(Writer& w) {
@@ -125,7 +126,8 @@ struct PointCloudCase {
     static std::vector<Point> points() {
         std::vector<Point> pts;
         for (int i = 0; i < 1000; ++i)
-            pts.push_back({0.5f * i, -0.25f * i, 1.0f + i, 0.01f * i, 1e-5f * i, static_cast<std::uint16_t>(i % 64), 0});
+            pts.push_back({0.5f * i, -0.25f * i, 1.0f + i, 0.01f * i, 1e-5f * i,
+                           static_cast<std::uint16_t>(i % 64), 0});
         return pts;
     }
     static void write(Writer& w) {
@@ -136,7 +138,8 @@ struct PointCloudCase {
         const auto cloud = decode<PointCloud>(r);
         const auto pts = points();
         REQUIRE(cloud.points.size() == pts.size());
-        for (std::size_t i = 0; i < pts.size(); ++i) CHECK(cloud.points[i] == pts[i]);
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            CHECK(cloud.points[i] == pts[i]);
     }
     static constexpr RecordType type = RecordType::PointCloud;
 };
@@ -144,7 +147,8 @@ struct PointCloudCase {
 struct ImuCase {
     static std::vector<ImuSample> samples() {
         std::vector<ImuSample> s;
-        for (int i = 0; i < 10; ++i) s.push_back({1000 + 5'000'000ll * i, {0.1 * i, 0.2, -0.3}, {0.0, 0.0, 9.81 + i}});
+        for (int i = 0; i < 10; ++i)
+            s.push_back({1000 + 5'000'000ll * i, {0.1 * i, 0.2, -0.3}, {0.0, 0.0, 9.81 + i}});
         return s;
     }
     static void write(Writer& w) {
@@ -155,13 +159,16 @@ struct ImuCase {
         const auto batch = decode<ImuBatch>(r);
         const auto s = samples();
         REQUIRE(batch.samples.size() == s.size());
-        for (std::size_t i = 0; i < s.size(); ++i) CHECK(batch.samples[i] == s[i]);
+        for (std::size_t i = 0; i < s.size(); ++i)
+            CHECK(batch.samples[i] == s[i]);
     }
     static constexpr RecordType type = RecordType::Imu;
 };
 
 template <RecordType Type, std::uint32_t Flags> struct PoseCase {
-    static PoseRecord value() { return {{{1.5, -2.25, 1e6 + 0.125}, {0.1, 0.2, 0.3, 0.927361849549570}}, Flags}; }
+    static PoseRecord value() {
+        return {{{1.5, -2.25, 1e6 + 0.125}, {0.1, 0.2, 0.3, 0.927361849549570}}, Flags};
+    }
     static void write(Writer& w) { w.write(Type, kMeta, encode(value())); }
     static void check(const Record& r) { CHECK(decode<PoseRecord>(r) == value()); }
     static constexpr RecordType type = Type;

@@ -31,7 +31,8 @@ std::vector<std::byte> run_stage(const std::vector<std::byte>& input, test::Read
 
 } // namespace
 
-TEST_CASE("forwarding keeps every record, its payload and its CRC, and appends provenance after earlier stages") {
+TEST_CASE(
+    "forwarding keeps every record, its payload and its CRC, and appends provenance after earlier stages") {
     const auto input = test::sample_bytes(test::SampleSpec{});
     const auto in_offsets = test::record_offsets(input);
     for (auto path : test::kReadPaths) {
@@ -43,8 +44,9 @@ TEST_CASE("forwarding keeps every record, its payload and its CRC, and appends p
         // Output record k+1 (k >= 2) is input record k: same bytes from type to stamp, same payload and CRC.
         for (std::size_t k = 2; k + 1 < in_offsets.size(); ++k) {
             const auto a = in_offsets[k], b = out_offsets[k + 1];
-            CHECK(std::memcmp(input.data() + a, output.data() + b, 8) == 0);       // type, flags
-            CHECK(std::memcmp(input.data() + a + 24, output.data() + b + 24, 36) == 0); // frame .. payload crc
+            CHECK(std::memcmp(input.data() + a, output.data() + b, 8) == 0); // type, flags
+            CHECK(std::memcmp(input.data() + a + 24, output.data() + b + 24, 36) ==
+                  0); // frame .. payload crc
             const std::size_t len = in_offsets[k + 1] - a - 64;
             CHECK(std::memcmp(input.data() + a + 64, output.data() + b + 64, len) == 0);
         }
@@ -80,7 +82,8 @@ TEST_CASE("a truncated input reaches the next stage record by record, and the ou
         bool truncated = false;
         test::with_reader(output, test::ReadPath::Pipe, [&](Reader& reader) {
             try {
-                while (reader.next()) ++records;
+                while (reader.next())
+                    ++records;
             } catch (const StreamError& e) {
                 truncated = std::string(e.what()).find("without an end record") != std::string::npos;
             }

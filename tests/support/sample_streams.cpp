@@ -17,8 +17,13 @@ std::uint8_t sample_pixel(std::uint32_t frame, std::uint32_t x, std::uint32_t y)
 
 Point sample_point(std::uint32_t frame, std::uint32_t i) {
     const float a = static_cast<float>(i) * 0.1f;
-    return {10.0f * std::cos(a), 10.0f * std::sin(a), 0.01f * static_cast<float>(frame), static_cast<float>(i % 100),
-            1e-4f * static_cast<float>(i), static_cast<std::uint16_t>(i % 64), 0};
+    return {10.0f * std::cos(a),
+            10.0f * std::sin(a),
+            0.01f * static_cast<float>(frame),
+            static_cast<float>(i % 100),
+            1e-4f * static_cast<float>(i),
+            static_cast<std::uint16_t>(i % 64),
+            0};
 }
 
 ImuSample sample_imu(std::uint32_t frame, std::uint32_t i, std::int64_t stamp_ns) {
@@ -92,7 +97,8 @@ void write_sample(Writer& w, const SampleSpec& spec, bool finish) {
     for (std::uint32_t f = 0; f < spec.frames; ++f) {
         const std::int64_t stamp = 1'000'000'000'000'000'000LL + f * spec.frame_period_ns;
         for (std::uint32_t i = 0; i < spec.imu_per_frame; ++i)
-            samples[i] = sample_imu(f, i, stamp - (spec.imu_per_frame - i) * spec.frame_period_ns / spec.imu_per_frame);
+            samples[i] = sample_imu(
+                f, i, stamp - (spec.imu_per_frame - i) * spec.frame_period_ns / spec.imu_per_frame);
         w.write(RecordMeta{kImu, f, stamp}, ImuBatch{samples});
 
         for (std::uint32_t y = 0; y < spec.height; ++y)
@@ -105,7 +111,8 @@ void write_sample(Writer& w, const SampleSpec& spec, bool finish) {
         w.write(RecordType::Depth, {kDepth, f, stamp},
                 encode(Image{spec.width, spec.height, spec.width * 2, PixelFormat::Depth16, 5000,
                              reinterpret_cast<const std::uint8_t*>(depths.data())}));
-        for (std::uint32_t i = 0; i < spec.points; ++i) points[i] = sample_point(f, i);
+        for (std::uint32_t i = 0; i < spec.points; ++i)
+            points[i] = sample_point(f, i);
         w.write(RecordMeta{kLidar, f, stamp}, PointCloud{points});
         w.write(RecordType::GroundTruthPose, {kGroundTruth, f, stamp}, encode(PoseRecord{sample_pose(f), 0}));
     }
@@ -123,7 +130,8 @@ std::vector<std::byte> sample_bytes(const SampleSpec& spec, bool finish) {
     std::fseek(tmp, 0, SEEK_END);
     std::vector<std::byte> bytes(static_cast<std::size_t>(std::ftell(tmp)));
     std::rewind(tmp);
-    if (std::fread(bytes.data(), 1, bytes.size(), tmp) != bytes.size()) throw std::runtime_error("tmpfile read");
+    if (std::fread(bytes.data(), 1, bytes.size(), tmp) != bytes.size())
+        throw std::runtime_error("tmpfile read");
     std::fclose(tmp);
     return bytes;
 }

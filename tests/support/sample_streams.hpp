@@ -35,6 +35,8 @@ void write_sample(stream::Writer& writer, const SampleSpec& spec, bool finish = 
 std::vector<std::byte> sample_bytes(const SampleSpec& spec, bool finish = true);
 
 /// Records a sample stream holds without its end record: 7 leading + 5 per frame.
-inline std::uint64_t sample_records(const SampleSpec& spec) { return 7 + 5ull * spec.frames; }
+inline std::uint64_t sample_records(const SampleSpec& spec) {
+    return 7 + 5ull * spec.frames;
+}
 
 } // namespace slamfuse::test

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
         forward->add_flag("--no-mmap", no_mmap, "read through the block path even from a file");
         auto* scan = app.add_subcommand("scan", "read every record header; print records and bytes");
         scan->add_flag("--no-mmap", no_mmap, "read through the block path even from a file");
-        for (auto* sub : {make, forward, scan}) sub->add_flag("--force", io.force);
+        for (auto* sub : {make, forward, scan})
+            sub->add_flag("--force", io.force);
 
         int code = 0;
         if (!cli::parse(app, argc, argv, code)) return code;
@@ -49,10 +50,13 @@ int main(int argc, char** argv) {
             const auto start = std::chrono::steady_clock::now();
             stream::Reader r(cli::open_input("-", io.force), ro);
             std::uint64_t payload = 0;
-            while (const auto* rec = r.next()) payload += rec->header.payload_size;
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            while (const auto* rec = r.next())
+                payload += rec->header.payload_size;
+            const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::printf("%llu records %llu payload bytes %llu stream bytes in %.6f s\n",
-                        static_cast<unsigned long long>(r.records_read()), static_cast<unsigned long long>(payload),
+                        static_cast<unsigned long long>(r.records_read()),
+                        static_cast<unsigned long long>(payload),
                         static_cast<unsigned long long>(r.good_bytes()), seconds);
         }
         return cli::kOk;

@@ -47,14 +47,14 @@ std::string data_dir() {
     return (fs::path(SLAMFUSE_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal().string();
 }
 
-std::string bin(const std::string& tool) { return std::string(SLAMFUSE_BIN_DIR) + "/" + tool; }
+std::string bin(const std::string& tool) {
+    return std::string(SLAMFUSE_BIN_DIR) + "/" + tool;
+}
 
 Run sh(const std::string& command) {
     const std::string dir = temp_dir();
     const std::string out = dir + "/out", err = dir + "/err", script = dir + "/cmd.sh";
-    {
-        std::ofstream(script) << command << "\n";
-    }
+    { std::ofstream(script) << command << "\n"; }
     const std::string full = "bash '" + script + "' >'" + out + "' 2>'" + err + "' </dev/null";
     Run r;
     const int status = std::system(full.c_str());
