@@ -4,6 +4,9 @@ JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 CTEST_ARGS ?=
 export SLAM_DATA ?= $(abspath ../shared/data)
+# ccache: share hits between checkouts of the same tree (paths relative to the checkout).
+export CCACHE_BASEDIR ?= $(CURDIR)
+export CCACHE_NOHASHDIR ?= 1
 # In CI (CI=true) warnings are errors.
 ifeq ($(CI),true)
 CMAKE_ARGS += -DSLAMFUSE_WERROR=ON
