@@ -395,8 +395,8 @@ std::string Fuzzer::explain(const std::map<std::uint16_t, SensorInfo>& sensors) 
         os << "rule \"" << rule.name << "\" (" << rule.path << ")\n";
         if (rule.frames.random_windows && selections_[r].windows().empty())
             os << "  random windows: none (" << rule.frames.random_windows->fraction
-               << " of the stream's duration holds no whole window of " << rule.frames.random_windows->duration_s
-               << " s)\n";
+               << " of the stream's duration holds no whole window of "
+               << rule.frames.random_windows->duration_s << " s)\n";
         for (const auto& w : selections_[r].windows())
             os << "  random window [" << w.start_s << " s, " << w.end_s << " s)\n";
         for (const auto& p : rule.perturb) {

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <doctest/doctest.h>
+#include <sstream>
 #include <unistd.h>
 
 using namespace slamfuse;
@@ -262,4 +263,51 @@ TEST_CASE("fuzz stream: --explain, ramps on a pipe, a named sensor missing, a tr
     CHECK(after.exit_code == 3); // the output is marked truncated too
     const auto records = test::sh("wc -c < " + dir + "/cut-out.slf");
     CHECK(std::stoul(records.out) > 64 * 20); // but every good record before the fault went out
+}
+
+TEST_CASE("fuzz stream: time ranges, every Nth and random windows select the frames they say") {
+    test::SampleSpec spec;
+    spec.frames = 100; // 10 Hz: frame f at f / 10 s
+    const auto input = test::sample_bytes(spec);
+    auto selected = [&](const std::string& frames) {
+        const auto out = test::read_records(
+            test::fuzz_bytes(R"({"seed": 9, "rules": [{"sensors": "cam0", "frames": )" + frames +
+                                 R"(, "perturb": [{"kind": "brightness", "delta": 1}]}]})",
+                             input));
+        std::vector<std::uint64_t> ids;
+        for (const auto& r : out)
+            if (r.header.type == kPert) ids.push_back(r.header.frame_id);
+        return ids;
+    };
+    std::vector<std::uint64_t> want;
+    for (std::uint64_t f = 10; f <= 20; ++f)
+        want.push_back(f);
+    CHECK(selected(R"({"times": [[0.95, 2.05]]})") == want);
+    CHECK(selected(R"({"every": {"n": 25, "offset": 3}})") == std::vector<std::uint64_t>{3, 28, 53, 78});
+    const auto windows = selected(R"({"random_windows": {"duration_s": 1.0, "fraction": 0.35}})");
+    CHECK(windows.size() >= 29); // floor(0.35 x 9.9 s / 1 s) = 3 windows of 10 frames
+    CHECK(windows.size() <= 31);
+    CHECK(windows == selected(R"({"random_windows": {"duration_s": 1.0, "fraction": 0.35}})"));
+    std::size_t runs = 1;
+    for (std::size_t i = 1; i < windows.size(); ++i)
+        runs += windows[i] != windows[i - 1] + 1;
+    CHECK(runs <= 3);
+}
+
+TEST_CASE("fuzz stream: every example config parses and explains") {
+    const std::string dir = test::temp_dir();
+    REQUIRE(test::sh(test::bin("stream-fixture") + " make --frames 20 > " + dir + "/in.slf").exit_code == 0);
+    const auto list = test::sh(std::string("ls ") + SLAMFUSE_SOURCE_DIR + "/examples/fuzz-*.json");
+    REQUIRE(list.exit_code == 0);
+    std::istringstream files(list.out);
+    std::string file;
+    int count = 0;
+    while (files >> file) {
+        CAPTURE(file);
+        const auto run = test::sh(test::bin("slam-fuzz") + " --explain -c " + file + " < " + dir + "/in.slf");
+        CHECK(run.exit_code == 0);
+        CHECK(run.out.find("rule ") != std::string::npos);
+        ++count;
+    }
+    CHECK(count >= 3);
 }
