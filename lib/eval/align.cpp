@@ -53,7 +53,8 @@ Sim3 umeyama(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::V
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(sigma, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::Vector3d d = svd.singularValues();
     if (d(1) <= 1e-12 * std::max(1.0, d(0)))
-        throw std::runtime_error("cannot align: the positions are degenerate (all on one line)");
+        throw std::runtime_error("cannot align: the estimated positions are degenerate (all on one line): "
+                                 "use --align origin or none");
     Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
     if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0) W(2, 2) = -1;
     Sim3 S;

@@ -1,0 +1,150 @@
+// slam-eval file mode end to end: the georeferenced precision case, per-frame CSV, --check, errors.
+#include "geometry/trajectory_io.hpp"
+#include "support.hpp"
+
+#include <cmath>
+#include <doctest/doctest.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+using namespace slamfuse;
+using nlohmann::json;
+
+namespace {
+
+std::string eval_cmd(const std::string& args) {
+    return test::bin("slam-eval") + " " + args;
+}
+
+std::string text_of(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::size_t data_lines(const std::string& path) {
+    std::ifstream in(path);
+    std::size_t n = 0;
+    for (std::string line; std::getline(in, line);)
+        n += !line.empty() && line[0] != '#';
+    return n;
+}
+
+/// The georeferenced trajectory moved by x -> s R x + t, written as TUM.
+std::string moved_copy(const std::string& dir, double s, double yaw, const Eigen::Vector3d& t) {
+    geometry::Trajectory traj = geometry::read_trajectory(test::data_dir() + "/estimates/georeferenced.tum");
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (auto& P : traj.poses) {
+        P.translation() = s * R * P.translation() + t;
+        P.linear() = R * P.linear();
+    }
+    const std::string path = dir + "/moved.tum";
+    geometry::write_trajectory(path, traj, geometry::TrajectoryFormat::Tum);
+    return path;
+}
+
+} // namespace
+
+TEST_CASE("georeferenced.tum: UTM coordinates near 5e6 m lose no precision") {
+    const std::string dir = test::temp_dir();
+    const std::string gt = test::data_dir() + "/estimates/georeferenced.tum";
+    const std::size_t poses = data_lines(gt);
+    {
+        // A pure shift with no alignment: every APE is |d| exactly.
+        const std::string est = moved_copy(dir, 1.0, 0.0, {1, 2, 0.5});
+        const test::Run r = test::sh(eval_cmd("--json --align none --gt " + gt + " --est " + est));
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        const json j = json::parse(r.out);
+        CHECK(j["pairs"] == poses);
+        CHECK(j["ape"]["trans"]["mean"].get<double>() == doctest::Approx(std::sqrt(5.25)).epsilon(1e-9));
+        CHECK(j["ape"]["trans"]["std"].get<double>() < 1e-8);
+    }
+    {
+        // Rotated by 30 degrees about z (about the UTM origin, 5e6 m away), scaled by 0.5 and shifted:
+        // Sim(3) alignment must undo it to well under a micrometre.
+        const double yaw = 30 * std::numbers::pi / 180;
+        const std::string est = moved_copy(dir, 0.5, yaw, {-300, 40, 7});
+        const test::Run r = test::sh(eval_cmd("--json --align sim3 --gt " + gt + " --est " + est));
+        INFO(r.err);
+        REQUIRE(r.exit_code == 0);
+        const json j = json::parse(r.out);
+        CHECK(j["pairs"] == poses);
+        CHECK(j["alignment"]["scale"].get<double>() == doctest::Approx(2.0).epsilon(1e-12));
+        CHECK(j["alignment"]["rotation"][0][1].get<double>() ==
+              doctest::Approx(std::sin(yaw)).epsilon(1e-12));
+        CHECK(j["ape"]["trans"]["max"].get<double>() < 1e-6);
+        // acos of the trace (as evo and the devkit) resolves angles to about sqrt(2 eps) = 1e-6 degrees.
+        CHECK(j["ape"]["rot_deg"]["max"].get<double>() < 1e-5);
+        const test::Run se3 = test::sh(eval_cmd("--json --align se3 --gt " + gt + " --est " + est));
+        CHECK(json::parse(se3.out)["ape"]["trans"]["rmse"].get<double>() > 1.0); // the scale is not undone
+    }
+}
+
+TEST_CASE("per-frame CSV, table and --check") {
+    const std::string dir = test::temp_dir();
+    const std::string gt = test::data_dir() + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt";
+    const std::string est = test::data_dir() + "/estimates/fr2_desk_ORB.txt";
+    const test::Run table =
+        test::sh(eval_cmd("--gt " + gt + " --est " + est + " --per-frame " + dir + "/f.csv"));
+    REQUIRE(table.exit_code == 0);
+    CHECK(table.out.find("APE trans (m)") != std::string::npos);
+    CHECK(table.out.find("failure       no") != std::string::npos);
+    CHECK(table.err.find("warning: " + gt + ":10863: duplicate timestamp") != std::string::npos);
+    std::istringstream csv(text_of(dir + "/f.csv"));
+    std::string line;
+    std::getline(csv, line);
+    CHECK(line == "time,frame,ape,rpe,perturbation,compute_ms");
+    std::size_t rows = 0, with_ape = 0;
+    while (std::getline(csv, line)) {
+        ++rows;
+        std::vector<std::string> cells;
+        std::stringstream ls(line);
+        for (std::string c; std::getline(ls, c, ',');)
+            cells.push_back(c);
+        with_ape += cells.size() > 2 && !cells[2].empty();
+        if (rows == 1) CHECK(cells[0] == "1311868164.363181000");
+    }
+    CHECK(rows == data_lines(est)); // one row per estimate
+    CHECK(with_ape == 2174);        // the associated ones have an APE
+
+    const std::string fail = "--json --fail-ape 0.02 --gt " + gt + " --est " + est;
+    const test::Run soft = test::sh(eval_cmd(fail));
+    CHECK(soft.exit_code == 0);
+    const json j = json::parse(soft.out);
+    CHECK(j["failure"]["failed"] == true);
+    CHECK(j["failure"]["reason"].get<std::string>().find("--fail-ape 0.02 m") != std::string::npos);
+    CHECK(test::sh(eval_cmd("--check " + fail)).exit_code == 1);
+    CHECK(test::sh(eval_cmd("--check --fail-ape 1 --gt " + gt + " --est " + est)).exit_code == 0);
+}
+
+TEST_CASE("bad input: one clear line and a documented exit code") {
+    const std::string dir = test::temp_dir();
+    const std::string gt = test::data_dir() + "/tum/rgbd_dataset_freiburg1_xyz/groundtruth.txt";
+    std::ofstream(dir + "/bad.txt") << "# x\n1305031102.1 0 0 0 0 0 0 1\n1305031102.2 0 0 zero 0 0 0 1\n";
+    std::ofstream(dir + "/late.txt")
+        << "2000000000 0 0 0 0 0 0 1\n2000000001 1 0 0 0 0 0 1\n2000000002 0 1 0 0 0 0 1\n";
+    const auto check = [&](const std::string& args, int code, const std::string& message) {
+        const test::Run r = test::sh(eval_cmd(args));
+        INFO(args << "\n" << r.err);
+        CHECK(r.exit_code == code);
+        CHECK(r.err.find("slam-eval: error: " + message) == 0);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    };
+    check("--gt " + gt + " --est " + dir + "/bad.txt", 1, dir + "/bad.txt:3: not a number: 'zero'");
+    check("--gt " + gt + " --est " + dir + "/late.txt", 1, "no pose pairs within --max-dt");
+    check("--gt " + gt + " --est " + dir + "/missing.txt", 1, dir + "/missing.txt: cannot open");
+    check("--gt " + gt + " --est bag:x.bag:/pose", 2,
+          "ROS bag inputs (bag:x.bag:/pose) are not supported yet");
+    check("--gt " + gt + " --est " + gt + " --align affine", 2, "unknown alignment 'affine'");
+    check("--gt " + gt + " --est " + gt + " --rpe-unit km", 2, "unknown --rpe-unit 'km'");
+    check("--gt " + gt, 2, "file mode needs both --gt and --est");
+    check("--gt " + gt + " --est " + test::data_dir() + "/estimates/KITTI_00_ORB.txt", 1,
+          test::data_dir() + "/estimates/KITTI_00_ORB.txt has no timestamps (KITTI): give --est-times");
+    check("--gt " + gt + " --est " + test::data_dir() +
+              "/estimates/freiburg1_xyz-ORB_kf_mono.txt --align sim3 --align-first 2",
+          1, "too few pairs for an alignment: 2 (need 3)");
+}

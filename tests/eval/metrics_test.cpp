@@ -19,7 +19,8 @@ Pose3 at(double x, double y = 0, double z = 0, double yaw = 0) {
 
 Trajectory traj(std::vector<std::int64_t> ms, std::vector<Pose3> poses) {
     Trajectory t;
-    for (auto m : ms) t.stamps_ns.push_back(m * 1'000'000);
+    for (auto m : ms)
+        t.stamps_ns.push_back(m * 1'000'000);
     t.poses = std::move(poses);
     return t;
 }
@@ -62,12 +63,14 @@ TEST_CASE("nearest is evo's (not one-to-one), greedy is associate.py's (one-to-o
 
 TEST_CASE("interpolation: lerp and slerp at the estimate's stamp, within max_dt on both sides") {
     const Trajectory gt = traj({0, 1000}, {at(0, 0, 0, 0), at(1, 0, 0, std::numbers::pi / 2)});
-    const Matched m = associate(gt, traj({250, 1000, 1500}, {at(0), at(0), at(0)}), {Association::Interpolate, 1.0});
+    const Matched m =
+        associate(gt, traj({250, 1000, 1500}, {at(0), at(0), at(0)}), {Association::Interpolate, 1.0});
     REQUIRE(m.size() == 2); // 1500 is after the ground truth ends
     CHECK(m.gt[0].translation().isApprox(Eigen::Vector3d(0.25, 0, 0)));
     CHECK(geometry::rotation_angle(m.gt[0]) == doctest::Approx(std::numbers::pi / 8));
     CHECK(m.gt[1].translation().x() == 1); // exact stamp
-    CHECK(associate(gt, traj({250}, {at(0)}), {Association::Interpolate, 0.7}).size() == 0); // 750 ms to the next
+    CHECK(associate(gt, traj({250}, {at(0)}), {Association::Interpolate, 0.7}).size() ==
+          0); // 750 ms to the next
 }
 
 TEST_CASE("trajectories without stamps pair by index, and must be the same length") {
@@ -84,10 +87,12 @@ TEST_CASE("trajectories without stamps pair by index, and must be the same lengt
 }
 
 TEST_CASE("Umeyama recovers a known similarity") {
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     const Eigen::Vector3d t(1, -2, 3);
     std::vector<Eigen::Vector3d> src{{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {0, 0, 3}, {1, 1, 1}}, dst;
-    for (const auto& p : src) dst.push_back(2.5 * R * p + t);
+    for (const auto& p : src)
+        dst.push_back(2.5 * R * p + t);
     const geometry::Sim3 S = umeyama(src, dst, true);
     CHECK(S.scale == doctest::Approx(2.5));
     CHECK(S.rotation.isApprox(R, 1e-12));
@@ -104,7 +109,8 @@ TEST_CASE("Umeyama recovers a known similarity") {
 TEST_CASE("alignment methods") {
     const std::vector<Pose3> gt{at(1, 1, 0, 0.5), at(2, 1, 0), at(1, 3, 0), at(1, 1, 4)};
     std::vector<Pose3> est;
-    for (const auto& G : gt) est.push_back(make_pose(0.5 * G.translation(), Eigen::Quaterniond(G.linear())));
+    for (const auto& G : gt)
+        est.push_back(make_pose(0.5 * G.translation(), Eigen::Quaterniond(G.linear())));
     CHECK(alignment(gt, est, {Alignment::Sim3}).scale == doctest::Approx(2));
     const geometry::Sim3 sc = alignment(gt, est, {Alignment::Scale});
     CHECK(sc.scale == doctest::Approx(2));
@@ -118,16 +124,19 @@ TEST_CASE("alignment methods") {
 TEST_CASE("APE and RPE by hand") {
     // Ground truth: 1 m steps along x. Estimate: 1.1 m steps, and 0.1 m to the side.
     std::vector<Pose3> gt, est;
-    for (int i = 0; i < 5; ++i) gt.push_back(at(i)), est.push_back(at(1.1 * i, 0.1));
+    for (int i = 0; i < 5; ++i)
+        gt.push_back(at(i)), est.push_back(at(1.1 * i, 0.1));
     const PoseErrors a = absolute_errors(gt, est);
     CHECK(a.trans[0] == doctest::Approx(0.1));
     CHECK(a.trans[4] == doctest::Approx(std::hypot(0.4, 0.1)));
     const PoseErrors r = relative_errors(gt, est, rpe_pairs(est, {}, {1, DeltaUnit::Frames}));
     REQUIRE(r.trans.size() == 4);
-    for (double e : r.trans) CHECK(e == doctest::Approx(0.1));
+    for (double e : r.trans)
+        CHECK(e == doctest::Approx(0.1));
     // Rotation: the estimate turns 2 degrees a step more than the ground truth.
     std::vector<Pose3> turning;
-    for (int i = 0; i < 3; ++i) turning.push_back(at(i, 0, 0, i * 2 * std::numbers::pi / 180));
+    for (int i = 0; i < 3; ++i)
+        turning.push_back(at(i, 0, 0, i * 2 * std::numbers::pi / 180));
     const PoseErrors rr = relative_errors(gt, turning, {{0, 1}, {1, 2}});
     CHECK(rr.rot_deg[0] == doctest::Approx(2));
     CHECK(rr.rot_deg[1] == doctest::Approx(2));
@@ -136,14 +145,17 @@ TEST_CASE("APE and RPE by hand") {
 
 TEST_CASE("RPE pairs: frames, and evo's path filters in metres") {
     std::vector<Pose3> p;
-    for (int i = 0; i < 6; ++i) p.push_back(at(0.35 * i)); // path 0, .35, .7, 1.05, 1.4, 1.75
+    for (int i = 0; i < 6; ++i)
+        p.push_back(at(0.35 * i)); // path 0, .35, .7, 1.05, 1.4, 1.75
     CHECK(rpe_pairs(p, {}, {2, DeltaUnit::Frames}) == IndexPairs{{0, 2}, {2, 4}});
     CHECK(rpe_pairs(p, {}, {2, DeltaUnit::Frames, true}) == IndexPairs{{0, 2}, {1, 3}, {2, 4}, {3, 5}});
     CHECK(rpe_pairs(p, {}, {1, DeltaUnit::Metres, true}) == IndexPairs{{0, 3}, {1, 4}, {2, 5}});
     // Consecutive: ids where the path since the last id reaches 0.7 m: 2, 4; pairs (2, 4).
     CHECK(rpe_pairs(p, {}, {0.7, DeltaUnit::Metres}) == IndexPairs{{2, 4}});
-    const std::vector<std::int64_t> stamps{0, 100'000'000, 200'000'000, 300'000'000, 400'000'000, 500'000'000};
-    CHECK(rpe_pairs(p, stamps, {0.2, DeltaUnit::Seconds, true}) == IndexPairs{{0, 2}, {1, 3}, {2, 4}, {3, 5}});
+    const std::vector<std::int64_t> stamps{0,           100'000'000, 200'000'000,
+                                           300'000'000, 400'000'000, 500'000'000};
+    CHECK(rpe_pairs(p, stamps, {0.2, DeltaUnit::Seconds, true}) ==
+          IndexPairs{{0, 2}, {1, 3}, {2, 4}, {3, 5}});
     CHECK_THROWS_AS(rpe_pairs(p, {}, {1.5, DeltaUnit::Frames}), std::invalid_argument);
 }
 
@@ -151,7 +163,8 @@ TEST_CASE("KITTI segment errors by hand: 1 % too long") {
     // 201 poses 1 m apart; the estimate steps 1.01 m. Segments of 100 m end at the first frame more than
     // 100 m on (101 m), so t_err = 0.01 * 101 / 100; only first frames 0..90 have one; no 200 m segment.
     std::vector<Pose3> gt, est;
-    for (int i = 0; i <= 200; ++i) gt.push_back(at(i)), est.push_back(at(1.01 * i));
+    for (int i = 0; i <= 200; ++i)
+        gt.push_back(at(i)), est.push_back(at(1.01 * i));
     const KittiResult k = kitti_segment_errors(gt, est);
     CHECK(k.segments == 10);
     CHECK(k.t_err_pct == doctest::Approx(1.01));
@@ -172,7 +185,8 @@ TEST_CASE("timing summary and failure detection") {
 
     std::vector<FrameRow> rows(6);
     std::vector<Pose3> est;
-    for (std::uint64_t i = 0; i < 6; ++i) rows[i].frame = 10 + i, rows[i].ape = 0.1 * double(i);
+    for (std::uint64_t i = 0; i < 6; ++i)
+        rows[i].frame = 10 + i, rows[i].ape = 0.1 * double(i);
     est = {at(0), at(1), at(2), at(2), at(2), at(3)};
     CHECK_FALSE(detect_failure(rows, est, {}, {}).failed);
     FailureCriteria c;
@@ -192,5 +206,6 @@ TEST_CASE("timing summary and failure detection") {
     CHECK_FALSE(detect_failure(rows, est, {{11, 0, "keyframe", ""}}, {}).failed);
     c = {};
     c.ape = 0.25;
-    CHECK(*detect_failure(rows, est, {{11, 0, "tracking-lost", ""}}, c).first_frame == 11); // the earliest wins
+    CHECK(*detect_failure(rows, est, {{11, 0, "tracking-lost", ""}}, c).first_frame ==
+          11); // the earliest wins
 }

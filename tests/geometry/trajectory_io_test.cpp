@@ -43,8 +43,8 @@ TEST_CASE("format detection") {
     CHECK(detect_format("# c\n\n1 0 0 0 0 0 0 1\n", "x") == TrajectoryFormat::Tum);
     CHECK(detect_format("1 0 0 0 0 1 0 0 0 0 1 0\n", "x") == TrajectoryFormat::Kitti);
     CHECK(detect_format("#timestamp,x\n1403715524907143168,0,0,0,1,0,0,0\n", "x") == TrajectoryFormat::Euroc);
-    CHECK_THROWS_WITH_AS(detect_format("#\n1 2 3\n", "x"), doctest::Contains("x:2: cannot detect the format: 3 columns"),
-                         TrajectoryError);
+    CHECK_THROWS_WITH_AS(detect_format("#\n1 2 3\n", "x"),
+                         doctest::Contains("x:2: cannot detect the format: 3 columns"), TrajectoryError);
     CHECK_THROWS_WITH_AS(detect_format("# only comments\n", "x"), "x: no poses in the file", TrajectoryError);
 }
 
@@ -55,13 +55,15 @@ TEST_CASE("TUM in seconds and in nanoseconds") {
     CHECK(s.poses[1].translation().isApprox(Eigen::Vector3d(4, 5, 6)));
     // qz = 1: 180 degrees about z.
     CHECK(s.poses[1].linear().isApprox(Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix()));
-    const Trajectory n = parse_trajectory("1403715524907143168 0 0 0 0 0 0 1\n1403715524912143104 0 0 0 0 0 0 1\n", "b");
+    const Trajectory n =
+        parse_trajectory("1403715524907143168 0 0 0 0 0 0 1\n1403715524912143104 0 0 0 0 0 0 1\n", "b");
     CHECK(n.stamps_ns == std::vector<std::int64_t>{1403715524907143168, 1403715524912143104});
     CHECK(n.lines == std::vector<std::size_t>{1, 2});
 }
 
 TEST_CASE("EuRoC CSV: ns stamps, quaternion w first, extra columns ignored") {
-    const Trajectory e = parse_trajectory("#timestamp, p_x, ...\n1403715524907143168, 1, 2, 3, 0, 0, 0, 1, 9, 9\n", "e");
+    const Trajectory e =
+        parse_trajectory("#timestamp, p_x, ...\n1403715524907143168, 1, 2, 3, 0, 0, 0, 1, 9, 9\n", "e");
     REQUIRE(e.size() == 1);
     CHECK(e.stamps_ns[0] == 1403715524907143168);
     CHECK(e.poses[0].linear().isApprox(Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix()));
@@ -72,7 +74,8 @@ TEST_CASE("the real files read with their sizes") {
     std::vector<std::string> warnings;
     ReadOptions o;
     o.warnings = &warnings;
-    CHECK(read_trajectory(d + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt", o).size() == 20956); // 1 duplicate
+    CHECK(read_trajectory(d + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt", o).size() ==
+          20956); // 1 duplicate
     REQUIRE(warnings.size() == 1);
     CHECK(warnings[0].find("groundtruth.txt:10863: duplicate timestamp") != std::string::npos);
     const Trajectory k = read_trajectory(d + "/kitti/odometry/dataset/poses/00.txt");
@@ -89,12 +92,15 @@ TEST_CASE("the real files read with their sizes") {
 TEST_CASE("bad input names the file and line") {
     CHECK(error_of("1 0 0 0 0 0 0 1\n2 0 0 x 0 0 0 1\n") == "t.txt:2: not a number: 'x'");
     CHECK(error_of("1 0 0 0 0 0 0 1\n2 0 0 0 0 0 1\n") == "t.txt:2: expected 8 tum columns, got 7");
-    CHECK(error_of("2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n") == "t.txt:2: timestamp earlier than on line 1 (unsorted)");
+    CHECK(error_of("2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n") ==
+          "t.txt:2: timestamp earlier than on line 1 (unsorted)");
     CHECK(error_of("1 0 0 0 0 0 0 2\n").find("t.txt:1: quaternion norm 2") == 0);
     CHECK(error_of("1 0 0 0 0 0 0 0\n").find("t.txt:1: quaternion norm 0") == 0);
-    CHECK(error_of("1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 2 0 0 0 0 1 0\n").find("t.txt:2: the 3x3 part is not a rotation") == 0);
+    CHECK(error_of("1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 2 0 0 0 0 1 0\n")
+              .find("t.txt:2: the 3x3 part is not a rotation") == 0);
     CHECK(error_of("") == "t.txt: no poses in the file");
-    CHECK_THROWS_WITH_AS(read_trajectory("/nonexistent/x.txt"), "/nonexistent/x.txt: cannot open", TrajectoryError);
+    CHECK_THROWS_WITH_AS(read_trajectory("/nonexistent/x.txt"), "/nonexistent/x.txt: cannot open",
+                         TrajectoryError);
 }
 
 TEST_CASE("documented fix-ups: duplicates dropped, slightly non-unit quaternions normalised") {
@@ -113,10 +119,11 @@ TEST_CASE("documented fix-ups: duplicates dropped, slightly non-unit quaternions
 TEST_CASE("writers read back exactly") {
     Trajectory t;
     t.stamps_ns = {1706282470098386526, 1706282470198386527};
-    t.poses = {make_pose({458074.60429336299, 5429380.1720932722, 162.9059191997379},
-                         Eigen::Quaterniond(0.76751020522012914, -0.0050406222547191726, 0.00040553696112186099,
-                                            -0.64101678024059072)),
-               make_pose({1e-300, -2.5, 3}, Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())))};
+    t.poses = {
+        make_pose({458074.60429336299, 5429380.1720932722, 162.9059191997379},
+                  Eigen::Quaterniond(0.76751020522012914, -0.0050406222547191726, 0.00040553696112186099,
+                                     -0.64101678024059072)),
+        make_pose({1e-300, -2.5, 3}, Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())))};
     for (TrajectoryFormat f : {TrajectoryFormat::Tum, TrajectoryFormat::Euroc, TrajectoryFormat::Kitti}) {
         INFO(to_string(f));
         std::ostringstream out, times;
@@ -128,7 +135,8 @@ TEST_CASE("writers read back exactly") {
         REQUIRE(back.size() == 2);
         if (f == TrajectoryFormat::Kitti) {
             CHECK(times.str() == "1706282470.098386526\n1706282470.198386527\n");
-            for (int i = 0; i < 2; ++i) CHECK(back.poses[i].matrix() == t.poses[i].matrix()); // bit for bit
+            for (int i = 0; i < 2; ++i)
+                CHECK(back.poses[i].matrix() == t.poses[i].matrix()); // bit for bit
         } else {
             CHECK(back.stamps_ns == t.stamps_ns);
             for (int i = 0; i < 2; ++i) {
@@ -145,7 +153,8 @@ TEST_CASE("writers read back exactly") {
     Trajectory no_time = t;
     no_time.stamps_ns.clear();
     std::ostringstream sink;
-    CHECK_THROWS_WITH_AS(write_tum(sink, no_time), "TUM needs timestamps; the trajectory has none", TrajectoryError);
+    CHECK_THROWS_WITH_AS(write_tum(sink, no_time), "TUM needs timestamps; the trajectory has none",
+                         TrajectoryError);
 }
 
 TEST_CASE("KITTI times files are checked against the poses") {
@@ -155,8 +164,9 @@ TEST_CASE("KITTI times files are checked against the poses") {
     std::ofstream(dir + "/t2.txt") << "0.1\n0.1\n";
     ReadOptions o;
     o.times_path = dir + "/t1.txt";
-    CHECK_THROWS_WITH_AS(read_trajectory(dir + "/k.txt", o), doctest::Contains("t1.txt: 1 times for 2 poses"), TrajectoryError);
-    o.times_path = dir + "/t2.txt";
-    CHECK_THROWS_WITH_AS(read_trajectory(dir + "/k.txt", o), doctest::Contains("t2.txt:2: time not after the previous one"),
+    CHECK_THROWS_WITH_AS(read_trajectory(dir + "/k.txt", o), doctest::Contains("t1.txt: 1 times for 2 poses"),
                          TrajectoryError);
+    o.times_path = dir + "/t2.txt";
+    CHECK_THROWS_WITH_AS(read_trajectory(dir + "/k.txt", o),
+                         doctest::Contains("t2.txt:2: time not after the previous one"), TrajectoryError);
 }
