@@ -2,6 +2,7 @@
 #include "cli/options.hpp"
 #include "datasets/euroc.hpp"
 #include "datasets/kitti.hpp"
+#include "datasets/synthetic/generator.hpp"
 #include "datasets/tum.hpp"
 #include "stream/reader.hpp"
 #include "stream/summary.hpp"
@@ -82,7 +83,33 @@ int main(int argc, char** argv) {
         euroc_cmd->add_option("--groundtruth", euroc.groundtruth,
                               "ground truth as a TUM or EuRoC trajectory file");
 
-        for (auto* sub : {kitti_cmd, tum_cmd, euroc_cmd})
+        datasets::synthetic::GeneratorConfig synth;
+        std::string sensors = "lidar,rgbd,imu", shape = "loop";
+        auto* synth_cmd = app.add_subcommand(
+            "synthetic", "a known trajectory through a procedural scene, with exact ground truth");
+        synth_cmd->add_option("--sensors", sensors, "any of lidar,rgbd,stereo,imu")->capture_default_str();
+        synth_cmd->add_option("--frames", synth.frames, "frames to generate")->capture_default_str();
+        synth_cmd->add_option("--seed", synth.seed, "the same seed gives the same bytes")
+            ->capture_default_str();
+        synth_cmd->add_option("--trajectory", shape, "loop, figure-eight or corridor")->capture_default_str();
+        synth_cmd->add_option("--speed", synth.trajectory.speed, "m/s")->capture_default_str();
+        synth_cmd
+            ->add_option("--size", synth.trajectory.size,
+                         "loop radius / figure-eight half width / corridor sway period, m")
+            ->capture_default_str();
+        synth_cmd->add_option("--rate", synth.rate_hz, "frames per second")->capture_default_str();
+        synth_cmd->add_option("--beams", synth.lidar_config.beams, "LiDAR beams (16, 32, 64)")
+            ->capture_default_str();
+        synth_cmd->add_option("--columns", synth.lidar_config.columns, "LiDAR azimuth steps a revolution")
+            ->capture_default_str();
+        synth_cmd->add_option("--fov-up", synth.lidar_config.fov_up_deg, "deg")->capture_default_str();
+        synth_cmd->add_option("--fov-down", synth.lidar_config.fov_down_deg, "deg")->capture_default_str();
+        synth_cmd->add_option("--range-noise", synth.lidar_config.range_noise, "LiDAR range noise sigma, m")
+            ->capture_default_str();
+        synth_cmd->add_option("--width", synth.camera.width, "camera image width")->capture_default_str();
+        synth_cmd->add_option("--height", synth.camera.height, "camera image height")->capture_default_str();
+
+        for (auto* sub : {kitti_cmd, tum_cmd, euroc_cmd, synth_cmd})
             cli::add_output(*sub, io);
 
         int code = 0;
@@ -93,6 +120,20 @@ int main(int argc, char** argv) {
         if (*tum_cmd) return convert(io, argc, argv, [&](auto& c) { return datasets::convert_tum(tum, c); });
         if (*euroc_cmd)
             return convert(io, argc, argv, [&](auto& c) { return datasets::convert_euroc(euroc, c); });
+        if (*synth_cmd) {
+            try {
+                datasets::synthetic::set_sensors(synth, sensors);
+                synth.trajectory.shape = datasets::synthetic::shape_from_string(shape);
+            } catch (const std::invalid_argument& e) {
+                throw cli::UsageError(e.what());
+            }
+            // The camera's principal point at the image centre, the focal length for a 65 deg horizontal
+            // view.
+            synth.camera.cx = (synth.camera.width - 1) / 2.0;
+            synth.camera.cy = (synth.camera.height - 1) / 2.0;
+            synth.camera.fx = synth.camera.fy = synth.camera.width / (2 * 0.637);
+            return convert(io, argc, argv, [&](auto& c) { return datasets::synthetic::generate(synth, c); });
+        }
         return cli::kOk;
     });
 }

@@ -1,0 +1,110 @@
+#include "datasets/synthetic/render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+namespace slamfuse::datasets::synthetic {
+
+namespace {
+/// Runs fn(begin, end) over [0, n) in contiguous chunks on the machine's cores (results must not depend
+/// on the split: callers write to disjoint slots).
+void parallel_for(std::size_t n, const std::function<void(std::size_t, std::size_t)>& fn) {
+    const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+    if (threads == 1 || n < 64) return fn(0, n);
+    std::vector<std::thread> pool;
+    const std::size_t chunk = (n + threads - 1) / threads;
+    for (std::size_t b = 0; b < n; b += chunk)
+        pool.emplace_back(fn, b, std::min(n, b + chunk));
+    for (auto& t : pool)
+        t.join();
+}
+} // namespace
+
+std::vector<stream::Point> render_lidar(const Scene& scene, const LidarConfig& c,
+                                        const std::function<Eigen::Isometry3d(double)>& sensor_pose,
+                                        double t0, Random& noise) {
+    std::vector<double> sin_el(c.beams), cos_el(c.beams);
+    for (std::uint32_t b = 0; b < c.beams; ++b) {
+        const double el =
+            (c.fov_down_deg + (c.beams > 1 ? b * (c.fov_up_deg - c.fov_down_deg) / (c.beams - 1) : 0)) *
+            std::numbers::pi / 180;
+        sin_el[b] = std::sin(el), cos_el[b] = std::cos(el);
+    }
+    // Ranges of every (column, beam) first, in parallel; noise afterwards in one fixed order, so that the
+    // output does not depend on the number of threads.
+    std::vector<float> range(static_cast<std::size_t>(c.columns) * c.beams, -1.0f), shade(range.size());
+    parallel_for(c.columns, [&](std::size_t begin, std::size_t end) {
+        Hit hit;
+        for (std::size_t col = begin; col < end; ++col) {
+            const Eigen::Isometry3d T = sensor_pose(t0 + c.period * col / c.columns);
+            const double az = 2 * std::numbers::pi * col / c.columns;
+            const double ca = std::cos(az), sa = std::sin(az);
+            for (std::uint32_t b = 0; b < c.beams; ++b) {
+                const Eigen::Vector3d d_w =
+                    T.linear() * Eigen::Vector3d(cos_el[b] * ca, cos_el[b] * sa, sin_el[b]);
+                if (!cast(scene, T.translation(), d_w, c.max_range, hit) || hit.t < c.min_range) continue;
+                range[col * c.beams + b] = static_cast<float>(hit.t);
+                shade[col * c.beams + b] = hit.intensity;
+            }
+        }
+    });
+    std::vector<stream::Point> points;
+    points.reserve(range.size());
+    for (std::uint32_t col = 0; col < c.columns; ++col) {
+        const double az = 2 * std::numbers::pi * col / c.columns;
+        const double ca = std::cos(az), sa = std::sin(az);
+        const float dt = static_cast<float>(c.period * col / c.columns);
+        for (std::uint32_t b = 0; b < c.beams; ++b) {
+            const std::size_t k = static_cast<std::size_t>(col) * c.beams + b;
+            if (range[k] < 0) continue;
+            const double r = range[k] + c.range_noise * noise.normal();
+            points.push_back({static_cast<float>(r * cos_el[b] * ca), static_cast<float>(r * cos_el[b] * sa),
+                              static_cast<float>(r * sin_el[b]), shade[k], dt, static_cast<std::uint16_t>(b),
+                              0});
+        }
+    }
+    return points;
+}
+
+void render_camera(const Scene& scene, const CameraConfig& c, const Eigen::Isometry3d& T,
+                   std::vector<std::uint8_t>* rgb, std::vector<std::uint8_t>* gray,
+                   std::vector<std::uint16_t>* depth) {
+    const std::size_t n = static_cast<std::size_t>(c.width) * c.height;
+    if (rgb) rgb->assign(3 * n, 0);
+    if (gray) gray->assign(n, 0);
+    if (depth) depth->assign(n, 0);
+    const Eigen::Matrix3d R = T.linear();
+    const Eigen::Vector3d o = T.translation();
+    parallel_for(c.height, [&](std::size_t v_begin, std::size_t v_end) {
+        Hit hit;
+        for (std::size_t v = v_begin; v < v_end; ++v) {
+            for (std::uint32_t u = 0; u < c.width; ++u) {
+                const Eigen::Vector3d ray((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
+                const double norm = ray.norm();
+                const Eigen::Vector3d d = R * (ray / norm);
+                const std::size_t k = static_cast<std::size_t>(v) * c.width + u;
+                // Sky: a soft gradient so images are never empty.
+                float shade = 0.75f - 0.25f * static_cast<float>(v) / c.height;
+                Eigen::Vector3f colour(0.55f, 0.7f, 0.9f);
+                if (cast(scene, o, d, c.max_range * norm, hit)) {
+                    shade = hit.intensity;
+                    colour = material_color(hit.material);
+                    const double z = hit.t / norm; // distance along the optical axis
+                    if (depth && z <= c.max_range) {
+                        const double raw = std::round(z * c.depth_scale);
+                        (*depth)[k] = raw >= 65535 ? 0 : static_cast<std::uint16_t>(raw);
+                    }
+                }
+                if (rgb)
+                    for (int ch = 0; ch < 3; ++ch)
+                        (*rgb)[3 * k + ch] = static_cast<std::uint8_t>(
+                            std::lround(255.0f * std::min(1.0f, shade * colour[ch])));
+                if (gray) (*gray)[k] = static_cast<std::uint8_t>(std::lround(255.0f * shade));
+            }
+        }
+    });
+}
+
+} // namespace slamfuse::datasets::synthetic
