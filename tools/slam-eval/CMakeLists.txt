@@ -1,2 +1,5 @@
 add_executable(slam-eval main.cpp)
 target_link_libraries(slam-eval PRIVATE slam_cli slam_eval)
+# In-process timings for scripts/bench-eval.sh (not installed).
+add_executable(slam-eval-bench bench.cpp)
+target_link_libraries(slam-eval-bench PRIVATE slam_eval)

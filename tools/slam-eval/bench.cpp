@@ -1,0 +1,78 @@
+// slam-eval-bench: in-process timings of file-mode evaluation against the time to just parse the two
+// files (the baseline, measured in the same run). Used by scripts/bench-eval.sh; prints JSON.
+#include "eval/trajectory_eval.hpp"
+#include "geometry/trajectory_io.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace slamfuse;
+
+namespace {
+
+double median_ms(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+template <class F> double time_ms(int repeats, F&& f) {
+    std::vector<double> t;
+    for (int i = 0; i < repeats; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        f();
+        t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    return median_ms(t);
+}
+
+void run_case(const char* name, const std::string& gt_path, const std::string& est_path,
+              const eval::TrajectoryConfig& config, int repeats, bool last) {
+    geometry::Trajectory gt, est;
+    const double parse = time_ms(repeats, [&] {
+        gt = geometry::read_trajectory(gt_path);
+        est = geometry::read_trajectory(est_path);
+    });
+    double rmse = 0;
+    std::size_t rpe_pairs = 0;
+    const double metrics = time_ms(repeats, [&] {
+        const eval::TrajectoryResult r = eval::evaluate_trajectory(gt, est, config);
+        rmse = r.ape_trans.rmse;
+        rpe_pairs = r.rpe_pairs.size();
+    });
+    const double total = time_ms(repeats, [&] {
+        const geometry::Trajectory g = geometry::read_trajectory(gt_path);
+        const geometry::Trajectory e = geometry::read_trajectory(est_path);
+        rmse = eval::evaluate_trajectory(g, e, config).ape_trans.rmse;
+    });
+    std::printf("  {\"case\": \"%s\", \"gt_poses\": %zu, \"est_poses\": %zu, \"rpe_pairs\": %zu, \"ape_rmse\": %.9g,\n"
+                "   \"parse_ms\": %.3f, \"metrics_ms\": %.3f, \"total_ms\": %.3f, \"total_over_parse\": %.3f}%s\n",
+                name, gt.size(), est.size(), rpe_pairs, rmse, parse, metrics, total, total / parse, last ? "" : ",");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const char* env = std::getenv("SLAM_DATA");
+    const std::string data = argc > 1 ? argv[1] : env ? env : "../shared/data";
+    const int repeats = argc > 2 ? std::atoi(argv[2]) : 21;
+    try {
+        eval::TrajectoryConfig tum;
+        tum.rpe = {1.0, eval::DeltaUnit::Metres, true};
+        eval::TrajectoryConfig kitti;
+        kitti.kitti = true;
+        std::printf("[\n");
+        run_case("fr2_desk_ORB, APE + RPE 1 m all pairs", data + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt",
+                 data + "/estimates/fr2_desk_ORB.txt", tum, repeats, false);
+        run_case("KITTI 00 ORB, APE + RPE + --kitti", data + "/kitti/odometry/dataset/poses/00.txt",
+                 data + "/estimates/KITTI_00_ORB.txt", kitti, repeats, true);
+        std::printf("]\n");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "slam-eval-bench: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
