@@ -19,11 +19,12 @@ namespace {
 void list_perturbations() {
     for (const auto& k : fuzz::catalogue()) {
         std::printf("%-18s %-7s %s\n", k.name.c_str(), fuzz::to_string(k.family).c_str(), k.help.c_str());
-        for (const auto& p : k.params)
+        for (const auto& p : k.params) {
+            char fallback[48] = " required";
+            if (p.fallback) std::snprintf(fallback, sizeof fallback, " default %g", *p.fallback);
             std::printf("%28s%-13s [%g, %g]%s%s  %s\n", "", p.name.c_str(), p.min, p.max,
-                        p.integer ? " integer" : "",
-                        p.fallback ? (" default " + std::to_string(*p.fallback)).c_str() : " required",
-                        p.help.c_str());
+                        p.integer ? " integer" : "", fallback, p.help.c_str());
+        }
     }
 }
 
