@@ -1,6 +1,7 @@
 # Perturbation sweeps (docs/sweeps.md):  make -f scripts/sweep.mk SWEEP=examples/sweeps/X.json -j N
 # Targets: all (cells, results.csv, report.html; the default), cells, results, report, plan, datasets,
-# task TASK=i (cell number i, 1-based: one Slurm array task), clean-results.
+# task TASK=i (cell number i, 1-based: one Slurm array task), collect (aggregate and report only
+# the cells already done), clean-results. Slurm: scripts/sweep/slurm-submit.sh.
 # Every cell is one pipeline (scripts/sweep/run-cell.sh); a finished cell has OUT/cells/ID/done and is not
 # run again; a failed pipeline is a recorded result, not a Make error. Datasets are converted once into
 # OUT/data/NAME.slf and perturbed at run time only.
@@ -27,7 +28,7 @@ EVAL_FLAGS ?= $(EVAL_JSON_FLAG) --no-input-metrics
 # -----------------------------------------------------------------------------------------------------
 PYTHON ?= python3
 
-.PHONY: all cells results report plan datasets task clean-results
+.PHONY: all cells results report plan datasets task collect clean-results
 .DELETE_ON_ERROR:
 all: report
 
@@ -61,6 +62,11 @@ $(OUT)/results.csv: $(CELL_DONE) $(SWEEP_DIR)/aggregate.py
 	$(PYTHON) $(SWEEP_DIR)/aggregate.py $(OUT)
 report: $(OUT)/report.html
 $(OUT)/report.html: $(OUT)/results.csv $(SWEEP_DIR)/report.py
+	$(PYTHON) $(SWEEP_DIR)/report.py $(OUT)
+
+# The same aggregation and report over whatever cells are done, running none (the Slurm report job).
+collect:
+	$(PYTHON) $(SWEEP_DIR)/aggregate.py $(OUT)
 	$(PYTHON) $(SWEEP_DIR)/report.py $(OUT)
 
 clean-results:

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Interrupting a sweep and running it again finishes only the missing cells: make -j1 is stopped after a
+# few cells; the second run must run exactly the cells without `done`, and leave the finished ones alone.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd) root=$(cd "$here/../.." && pwd) bin=${1:?bin dir}
+out=$(mktemp -d /tmp/sweep-resume.XXXXXX)
+pid=
+trap '[ -n "$pid" ] && kill -- -"$pid" 2>/dev/null; rm -rf "$out"' EXIT
+setsid make -s -C "$root" -f scripts/sweep.mk SWEEP="$here/offset.json" OUT="$out" BIN="$bin" -j1 cells \
+    >/dev/null 2>&1 &
+pid=$!
+for i in $(seq 600); do
+    [ "$(find "$out/cells" -name done 2>/dev/null | wc -l)" -ge 4 ] && break
+    sleep 0.1
+done
+kill -TERM -- -"$pid"
+wait "$pid" 2>/dev/null || true
+pid=
+total=$(ls "$out/cells" | wc -l)
+find "$out/cells" -name done -printf '%h %T@\n' | sort >"$out/first"
+finished=$(wc -l <"$out/first")
+[ "$finished" -ge 4 ] && [ "$finished" -lt "$total" ] || { echo "stopped with $finished of $total cells" >&2; exit 1; }
+ran_before=$(wc -l <"$out/ran.log")
+make -s -C "$root" -f scripts/sweep.mk SWEEP="$here/offset.json" OUT="$out" BIN="$bin" -j2 >/dev/null 2>&1
+tail -n +$((ran_before + 1)) "$out/ran.log" | sort >"$out/second"
+ls "$out/cells" | sort >"$out/all"
+cut -d' ' -f1 "$out/first" | xargs -n1 basename | sort >"$out/first-ids"
+comm -23 "$out/all" "$out/first-ids" >"$out/missing"
+cmp "$out/second" "$out/missing" || { echo "the second run ran other cells than the missing ones" >&2; exit 1; }
+find "$out/cells" -name done -printf '%h %T@\n' | sort | grep -F -x -f "$out/first" | cmp - "$out/first" ||
+    { echo "a finished cell was touched again" >&2; exit 1; }
+python3 "$here/check_offset.py" "$out" "$here/offset.json"
+echo "resume: $finished cells before the interruption, $(wc -l <"$out/second") after"
