@@ -24,7 +24,8 @@ template <class F> double time_ms(int repeats, F&& f) {
     for (int i = 0; i < repeats; ++i) {
         const auto start = std::chrono::steady_clock::now();
         f();
-        t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        t.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     return median_ms(t);
 }
@@ -48,9 +49,11 @@ void run_case(const char* name, const std::string& gt_path, const std::string& e
         const geometry::Trajectory e = geometry::read_trajectory(est_path);
         rmse = eval::evaluate_trajectory(g, e, config).ape_trans.rmse;
     });
-    std::printf("  {\"case\": \"%s\", \"gt_poses\": %zu, \"est_poses\": %zu, \"rpe_pairs\": %zu, \"ape_rmse\": %.9g,\n"
-                "   \"parse_ms\": %.3f, \"metrics_ms\": %.3f, \"total_ms\": %.3f, \"total_over_parse\": %.3f}%s\n",
-                name, gt.size(), est.size(), rpe_pairs, rmse, parse, metrics, total, total / parse, last ? "" : ",");
+    std::printf(
+        "  {\"case\": \"%s\", \"gt_poses\": %zu, \"est_poses\": %zu, \"rpe_pairs\": %zu, \"ape_rmse\": "
+        "%.9g,\n"
+        "   \"parse_ms\": %.3f, \"metrics_ms\": %.3f, \"total_ms\": %.3f, \"total_over_parse\": %.3f}%s\n",
+        name, gt.size(), est.size(), rpe_pairs, rmse, parse, metrics, total, total / parse, last ? "" : ",");
 }
 
 } // namespace
@@ -65,7 +68,8 @@ int main(int argc, char** argv) {
         eval::TrajectoryConfig kitti;
         kitti.kitti = true;
         std::printf("[\n");
-        run_case("fr2_desk_ORB, APE + RPE 1 m all pairs", data + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt",
+        run_case("fr2_desk_ORB, APE + RPE 1 m all pairs",
+                 data + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt",
                  data + "/estimates/fr2_desk_ORB.txt", tum, repeats, false);
         run_case("KITTI 00 ORB, APE + RPE + --kitti", data + "/kitti/odometry/dataset/poses/00.txt",
                  data + "/estimates/KITTI_00_ORB.txt", kitti, repeats, true);
