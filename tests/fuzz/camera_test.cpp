@@ -235,12 +235,13 @@ TEST_CASE("fuzz camera: JPEG artefacts grow as quality falls; occlusion paints s
 TEST_CASE("fuzz camera: colour images and the same bytes whatever the number of threads") {
     const cv::Mat in = load(real_images()[0].path, cv::IMREAD_COLOR);
     const int before = cv::getNumThreads();
-    cv::setNumThreads(1);
-    const cv::Mat one = apply("noise", {{"mean", 0}, {"stddev", 20}}, in, 11);
-    const cv::Mat sp1 = apply("salt_pepper", {{"fraction", 0.1}, {"salt", 0.5}}, in, 11);
+    // Many threads first: TBB keeps the first limit a process sets.
     cv::setNumThreads(4);
     const cv::Mat four = apply("noise", {{"mean", 0}, {"stddev", 20}}, in, 11);
     const cv::Mat sp4 = apply("salt_pepper", {{"fraction", 0.1}, {"salt", 0.5}}, in, 11);
+    cv::setNumThreads(1);
+    const cv::Mat one = apply("noise", {{"mean", 0}, {"stddev", 20}}, in, 11);
+    const cv::Mat sp1 = apply("salt_pepper", {{"fraction", 0.1}, {"salt", 0.5}}, in, 11);
     cv::setNumThreads(before);
     CHECK(cv::norm(one, four, cv::NORM_INF) == 0);
     CHECK(cv::norm(sp1, sp4, cv::NORM_INF) == 0);
