@@ -1,6 +1,7 @@
 // slam-convert: datasets into a slamfuse stream; `info` looks inside a stream; `export` writes trajectories.
 #include "cli/options.hpp"
 #include "datasets/euroc.hpp"
+#include "datasets/export.hpp"
 #include "datasets/kitti.hpp"
 #include "datasets/synthetic/generator.hpp"
 #include "datasets/tum.hpp"
@@ -109,6 +110,24 @@ int main(int argc, char** argv) {
         synth_cmd->add_option("--width", synth.camera.width, "camera image width")->capture_default_str();
         synth_cmd->add_option("--height", synth.camera.height, "camera image height")->capture_default_str();
 
+        datasets::ExportOptions exp;
+        std::string exp_format = "tum", frames;
+        cli::StreamOptions exp_io;
+        auto* export_cmd = app.add_subcommand(
+            "export", "write a stream's ground truth or estimates as a TUM, KITTI or EuRoC file, "
+                      "and its images as PNG");
+        cli::add_input(*export_cmd, exp_io);
+        export_cmd->add_option("--what", exp.what, "gt or est")->capture_default_str();
+        export_cmd->add_option("--format", exp_format, "tum, kitti or euroc")->capture_default_str();
+        export_cmd->add_option("-o,--output", exp.output, "trajectory file ('-' = stdout, '' = none)")
+            ->capture_default_str();
+        export_cmd->add_option("--sensor", exp.sensor, "the pose sensor, when the stream has several");
+        export_cmd->add_option("--times", exp.times, "KITTI: also write the stamps (s) to this file");
+        export_cmd->add_option("--images", exp.images_dir, "write images as PNG to DIR/<sensor>/<frame>.png");
+        export_cmd->add_option("--frames", frames, "frame range A:B (inclusive) of the images");
+        export_cmd->add_option("--image-sensor", exp.image_sensors,
+                               "only these camera/depth sensors (repeatable)");
+
         for (auto* sub : {kitti_cmd, tum_cmd, euroc_cmd, synth_cmd})
             cli::add_output(*sub, io);
 
@@ -120,6 +139,27 @@ int main(int argc, char** argv) {
         if (*tum_cmd) return convert(io, argc, argv, [&](auto& c) { return datasets::convert_tum(tum, c); });
         if (*euroc_cmd)
             return convert(io, argc, argv, [&](auto& c) { return datasets::convert_euroc(euroc, c); });
+        if (*export_cmd) {
+            if (exp.what != "gt" && exp.what != "est")
+                throw cli::UsageError("--what must be gt or est, not '" + exp.what + "'");
+            try {
+                exp.format = geometry::trajectory_format_from_string(exp_format);
+            } catch (const std::invalid_argument& e) {
+                throw cli::UsageError(e.what());
+            }
+            if (!frames.empty()) {
+                unsigned long long a = 0, b = 0;
+                if (std::sscanf(frames.c_str(), "%llu:%llu", &a, &b) != 2 || b < a)
+                    throw cli::UsageError("--frames wants A:B with A <= B, not '" + frames + "'");
+                exp.first_frame = a, exp.last_frame = b;
+            }
+            stream::Reader reader(cli::open_input(exp_io.input, exp_io.force));
+            const auto r = datasets::export_stream(reader, exp);
+            if (!exp.images_dir.empty())
+                std::fprintf(stderr, "slam-convert: %zu images written to %s\n", r.images,
+                             exp.images_dir.c_str());
+            return cli::kOk;
+        }
         if (*synth_cmd) {
             try {
                 datasets::synthetic::set_sensors(synth, sensors);

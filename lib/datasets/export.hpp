@@ -1,0 +1,36 @@
+#pragma once
+// slam-convert export: one trajectory of a stream (ground truth, or a run's estimates) as a TUM, KITTI or
+// EuRoC file through lib/geometry's writers, and the images of a frame range as PNG files.
+#include "geometry/trajectory_io.hpp"
+#include "stream/reader.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace slamfuse::datasets {
+
+struct ExportOptions {
+    std::string what = "gt"; // "gt" (ground-truth records) or "est" (estimated poses)
+    std::string sensor;      // the pose sensor's name; empty = the only one of that kind
+    geometry::TrajectoryFormat format = geometry::TrajectoryFormat::Tum;
+    std::string output = "-"; // trajectory file, "-" = stdout, "" = none
+    std::string times;        // KITTI: also write the stamps here (seconds)
+    std::string images_dir;   // PNGs go to DIR/<sensor>/<frame, 6 digits>.png; "" = none
+    std::uint64_t first_frame = 0, last_frame = std::numeric_limits<std::uint64_t>::max();
+    std::vector<std::string> image_sensors; // empty = every camera and depth sensor
+};
+
+struct ExportReport {
+    std::size_t poses = 0, images = 0;
+    std::string sensor;
+    bool final_estimates = false; // est: the run's final (kPoseFinal) trajectory was taken
+};
+
+/// Reads the stream to its end. Estimates: when the run wrote a final trajectory (kPoseFinal poses),
+/// that one, else the per-frame poses. A truncated or corrupt stream throws (StreamError) before any
+/// trajectory file is written; PNGs already written stay.
+ExportReport export_stream(stream::Reader& reader, const ExportOptions& options);
+
+} // namespace slamfuse::datasets
