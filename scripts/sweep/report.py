@@ -91,7 +91,7 @@ def main(argv):
             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}.partial{background:#ffe0b0}"
             ".total,.failed{background:#f8c0c0}.missing{background:#ddd}</style></head><body>",
             "<h1>Sweep %s</h1>" % html.escape(spec["name"]),
-            "<p>%s: %s of %s over %s; %d repeats per value (seed %d + repeat), perturbed at the %s of slam-run "
+            "<p>%s: %s of %s over %s; %d repeats per value (seed %d + repeat number), perturbed at the %s of slam-run "
             "in random windows %s; failure: %s, or any tool of the pipeline failing. A value is a partial failure "
             "when some of its repeats fail, a total failure when all do.</p>"
             % (html.escape(p["kind"]), html.escape(p["param"]), html.escape(", ".join(p.get("sensors", []) + p.get("kinds", []))),

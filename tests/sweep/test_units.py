@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Unit tests of the sweep scripts without the tools: expansion of every example, bad descriptions, and
+partial/total failure and breakpoints from hand-written cell results (expected values by hand)."""
+import csv
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+SCRIPTS = os.path.join(ROOT, "scripts", "sweep")
+sys.path.insert(0, SCRIPTS)
+import sweeplib  # noqa: E402
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+class Expansion(unittest.TestCase):
+    def test_value_range_is_the_papers(self):
+        # -255, -230, ..., 245: 21 values (255 is not on the grid of step 25 from -255).
+        spec = {"values": {"from": -255, "to": 255, "step": 25}}
+        values = sweeplib._values(spec)
+        self.assertEqual(len(values), 21)
+        self.assertEqual(values[0], -255)
+        self.assertEqual(values[-1], 245)
+        self.assertIn(-5, values)
+
+    def test_examples_expand(self):
+        examples = sorted(glob.glob(os.path.join(ROOT, "examples", "sweeps", "*.json")))
+        self.assertGreaterEqual(len(examples), 3)
+        for path in examples:
+            spec = sweeplib.load(path)
+            cells = sweeplib.cells(spec)
+            expected = len(spec["algorithms"]) * len(spec["datasets"]) * len(spec["values"]) * spec["repeats"]
+            self.assertEqual(len(cells), expected, path)
+            self.assertEqual(len({c["id"] for c in cells}), expected, path)
+
+    def test_repeats_differ_in_seed_only(self):
+        spec = sweeplib.load(os.path.join(HERE, "offset.json"))
+        cells = [c for c in sweeplib.cells(spec) if c["value"] == 0.04]
+        self.assertEqual([c["seed"] for c in cells], [101, 102, 103])
+        bodies = [{k: v for k, v in c["fuzz"].items() if k != "seed"} for c in cells]
+        self.assertTrue(all(b == bodies[0] for b in bodies))
+        rule = bodies[0]["rules"][0]
+        self.assertEqual(rule["perturb"], [{"kind": "timestamp_offset", "offset_s": 0.04}])
+        self.assertEqual(rule["frames"], {"random_windows": {"duration_s": 1, "fraction": 0.1}})
+        # The identity value runs unperturbed.
+        self.assertEqual([c["fuzz"]["rules"] for c in sweeplib.cells(spec) if c["value"] == 0][0], [])
+
+    def test_bad_descriptions(self):
+        good = json.load(open(os.path.join(HERE, "offset.json")))
+        cases = [({"values": []}, "values"), ({"repeats": 0}, "repeats"), ({"colour": 1}, "unknown key"),
+                 ({"failure": {"speed": 1}}, "unknown criterion"), ({"algorithms": ["a__b"]}, "no __"),
+                 ({"perturbation": {"kind": "blur", "param": "k"}}, "target"),
+                 ({"datasets": {"x": {}}}, "convert")]
+        with tempfile.TemporaryDirectory() as d:
+            for change, message in cases:
+                path = os.path.join(d, "s.json")
+                write(path, json.dumps({**good, **change}))
+                with self.assertRaises(sweeplib.SweepError) as e:
+                    sweeplib.load(path)
+                self.assertIn(message, str(e.exception))
+                r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "expand.py"), path, d + "/out"],
+                                   capture_output=True, text=True)
+                self.assertEqual(r.returncode, 2)
+                self.assertTrue(r.stderr.startswith("sweep: error: "), r.stderr)
+
+
+class Aggregation(unittest.TestCase):
+    def test_partial_total_and_breakpoints(self):
+        # Values -2..2, 4 repeats. Failures by hand: -2: all (total), -1: 1 of 4 (partial), 0, 1: none,
+        # 2: 2 of 4 (partial). Breakpoints from the identity 0: below -1 (partial) / -2 (total), above 2 / none.
+        spec = {"name": "t", "datasets": {"d": {"convert": "true"}}, "algorithms": ["a"],
+                "perturbation": {"kind": "brightness", "param": "delta", "kinds": ["camera"], "identity": 0},
+                "values": [-2, -1, 0, 1, 2], "repeats": 4}
+        fails = {-2: {1, 2, 3, 4}, -1: {3}, 0: set(), 1: set(), 2: {1, 4}}
+        with tempfile.TemporaryDirectory() as out:
+            write(os.path.join(out, "s.json"), json.dumps(spec))
+            subprocess.run([sys.executable, os.path.join(SCRIPTS, "expand.py"), os.path.join(out, "s.json"), out], check=True)
+            for c in sweeplib.cells(sweeplib.load(os.path.join(out, "s.json"))):
+                d = os.path.join(out, "cells", c["id"])
+                if c["value"] == 1 and c["repeat"] == 4:
+                    continue  # never ran: a missing row
+                crash = c["value"] == -2 and c["repeat"] == 1
+                write(os.path.join(d, "done"), "fuzz_rc=0\nrun_rc=%d\neval_rc=0\nwall_s=1.5\nhost=h\nslurm_job=\n" % (4 if crash else 0))
+                write(os.path.join(d, "run.err"), "slam-run: error: the algorithm failed 1 time(s)\n" if crash else "")
+                failed = c["repeat"] in fails[c["value"]] and not crash
+                ate = abs(c["value"]) * 0.1 + c["repeat"] * 0.01
+                write(os.path.join(d, "eval.json"), json.dumps({
+                    "pairs": 10, "ape": {"trans": {"rmse": ate, "mean": ate, "median": ate, "std": 0, "min": 0, "max": ate}},
+                    "rpe": {"trans": {"rmse": 0.5, "mean": 0.5, "max": 0.5}},
+                    "timing": {"frames": 10, "total_s": 0.2, "compute_ms": {"mean": 20, "max": 30}},
+                    "failure": {"failed": failed, "reason": "ape %.2f m > --fail-ape" % ate if failed else "", "first_frame": 7 if failed else None}}))
+            subprocess.run([sys.executable, os.path.join(SCRIPTS, "aggregate.py"), out], check=True, capture_output=True)
+            rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
+            self.assertEqual(len(rows), 20)
+            crash = [r for r in rows if r["cell"] == "a__d__v-2__r1"][0]
+            self.assertEqual(crash["status"], "failed")
+            self.assertIn("slam-run exit 4: slam-run: error: the algorithm failed", crash["why"])
+            self.assertEqual([r["status"] for r in rows if r["cell"] == "a__d__v1__r4"], ["missing"])
+            summary = {float(s["value"]): s for s in csv.DictReader(open(os.path.join(out, "summary.csv")))}
+            self.assertEqual({v: s["failure"] for v, s in summary.items()},
+                             {-2: "total", -1: "partial", 0: "none", 1: "none", 2: "partial"})
+            self.assertEqual(summary[1]["done"], "3")
+            # Mean ATE at 2: 0.2 + (0.01 + 0.02 + 0.03 + 0.04) / 4 = 0.225.
+            self.assertAlmostEqual(float(summary[2]["ate_rmse_mean"]), 0.225)
+            breaks = {b["side"]: b for b in csv.DictReader(open(os.path.join(out, "breakpoints.csv")))}
+            self.assertEqual((breaks["below"]["partial_from"], breaks["below"]["total_from"]), ("-1", "-2"))
+            self.assertEqual((breaks["above"]["partial_from"], breaks["above"]["total_from"]), ("2", ""))
+
+
+if __name__ == "__main__":
+    unittest.main()
