@@ -1,0 +1,112 @@
+#include "algorithms/kiss/frame.hpp"
+
+#include "stream/reader.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace slamfuse::algorithms::lidar {
+namespace {
+
+Eigen::Isometry3d to_eigen(const stream::Pose& p) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(p.q[3], p.q[0], p.q[1], p.q[2]).normalized().toRotationMatrix();
+    T.translation() = Eigen::Vector3d(p.t[0], p.t[1], p.t[2]);
+    return T;
+}
+
+stream::Pose to_stream(const Eigen::Isometry3d& T) {
+    const Eigen::Quaterniond q(T.linear());
+    const Eigen::Vector3d t = T.translation();
+    return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
+}
+
+class LidarAlgorithm final : public run::Algorithm {
+  public:
+    LidarAlgorithm(OdometryFactory factory, std::string correction)
+        : factory_(std::move(factory)), correction_param_(std::move(correction)) {}
+
+    void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
+        if (sensors.size() != 1)
+            throw std::invalid_argument("the stream describes " + std::to_string(sensors.size()) +
+                                        " LiDARs; this method takes exactly one");
+        const stream::SensorInfo& lidar = sensors.begin()->second;
+        T_body_sensor_ = to_eigen(lidar.T_body_sensor);
+        correction_deg_ = vertical_correction_for(lidar, correction_param_);
+        odometry_ = factory_(lidar);
+    }
+
+    run::Output process(const stream::Record& record) override {
+        const Tracked tracked = odometry_->track(read_scan(record, correction_deg_));
+        run::Output out;
+        if (!tracked.pose) {
+            out.events.push_back({stream::EventKind::TrackingLost, tracked.lost_reason});
+            lost_ = true;
+            return out;
+        }
+        if (!started_ || tracked.reinitialised)
+            out.events.push_back({stream::EventKind::Initialised,
+                                  started_ ? "new map after lost frames" : "map started at the first scan"});
+        else if (lost_)
+            out.events.push_back({stream::EventKind::Relocalised, "tracking against the map again"});
+        started_ = true;
+        lost_ = false;
+        // T_world_body with world = body at the first scan: T_bs * T_s0_sk * T_bs^-1.
+        out.pose = to_stream(T_body_sensor_ * *tracked.pose * T_body_sensor_.inverse());
+        return out;
+    }
+
+  private:
+    OdometryFactory factory_;
+    std::string correction_param_;
+    double correction_deg_ = 0;
+    Eigen::Isometry3d T_body_sensor_ = Eigen::Isometry3d::Identity();
+    std::unique_ptr<Odometry> odometry_;
+    bool started_ = false, lost_ = false;
+};
+
+} // namespace
+
+Scan read_scan(const stream::Record& record, double vertical_correction_deg) {
+    const stream::PointCloud cloud = stream::decode<stream::PointCloud>(record);
+    Scan scan;
+    scan.stamp_s = static_cast<double>(record.header.stamp_ns) * 1e-9;
+    scan.points.reserve(cloud.points.size());
+    scan.times.reserve(cloud.points.size());
+    scan.rings.reserve(cloud.points.size());
+    const double tilt = vertical_correction_deg * M_PI / 180;
+    for (const stream::Point& p : cloud.points) {
+        Eigen::Vector3d x(p.x, p.y, p.z);
+        if (!x.allFinite() || !std::isfinite(p.time)) continue;
+        if (tilt != 0) {
+            // Rotate by `tilt` about the horizontal axis perpendicular to the point's azimuth (z up): the
+            // point's elevation grows by `tilt`.
+            const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(x);
+            if (axis.norm() > 1e-9) x = Eigen::AngleAxisd(tilt, -axis.normalized()) * x;
+        }
+        scan.points.push_back(x);
+        scan.times.push_back(p.time);
+        scan.rings.push_back(p.ring);
+        if (p.time != 0) scan.has_times = true;
+    }
+    return scan;
+}
+
+double vertical_correction_for(const stream::SensorInfo& lidar, const std::string& param) {
+    if (param == "auto") {
+        const auto model = lidar.extra.find("model");
+        return model != lidar.extra.end() && model->second == "Velodyne HDL-64E" ? 0.205 : 0.0;
+    }
+    std::size_t used = 0;
+    const double value = std::stod(param, &used);
+    if (used != param.size() || !std::isfinite(value) || std::abs(value) > 5)
+        throw std::invalid_argument("vertical_correction: expected auto or degrees in [-5, 5], got " + param);
+    return value;
+}
+
+std::unique_ptr<run::Algorithm> make_lidar_algorithm(OdometryFactory factory,
+                                                     std::string vertical_correction) {
+    return std::make_unique<LidarAlgorithm>(std::move(factory), std::move(vertical_correction));
+}
+
+} // namespace slamfuse::algorithms::lidar

@@ -1,0 +1,38 @@
+// kiss: KISS-ICP LiDAR odometry (odometry.hpp), one LiDAR in, T_world_body per scan out.
+#include "algorithms/kiss/odometry.hpp"
+#include "run/registry.hpp"
+
+namespace slamfuse::algorithms {
+namespace {
+
+SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
+    .name = "kiss",
+    .summary = "KISS-ICP LiDAR odometry: point-to-point ICP on a voxel map with an adaptive threshold",
+    .sensors = {{stream::SensorKind::Lidar, true, "one LiDAR (per-point times enable deskewing)"}},
+    .params = {{"max_range", "100", "metres; the one real parameter (map voxel = max_range / 100)"},
+               {"min_range", "0", "metres; closer points are dropped (also the sensor's own min_range)"},
+               {"deskew", "true", "motion-compensate scans that carry per-point times"},
+               {"vertical_correction", "auto",
+                "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0"}},
+    .make =
+        [](const run::Params& p) {
+            lidar::KissConfig config;
+            config.max_range = p.number("max_range");
+            config.min_range = p.number("min_range");
+            config.deskew = p.flag("deskew");
+            if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
+                throw std::invalid_argument("kiss: need 0 <= min_range < max_range and max_range > 1");
+            const std::string correction = p.text("vertical_correction");
+            if (correction != "auto") p.number("vertical_correction");
+            return lidar::make_lidar_algorithm(
+                [config](const stream::SensorInfo& lidar) {
+                    lidar::KissConfig c = config;
+                    c.min_range = std::max(c.min_range, lidar.min_range);
+                    return std::make_unique<lidar::KissOdometry>(c);
+                },
+                correction);
+        },
+});
+
+} // namespace
+} // namespace slamfuse::algorithms

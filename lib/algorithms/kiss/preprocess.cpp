@@ -1,0 +1,46 @@
+#include "algorithms/kiss/preprocess.hpp"
+
+#include <unordered_set>
+
+namespace slamfuse::algorithms::lidar {
+
+Scan range_filter(const Scan& scan, double min_range, double max_range) {
+    Scan out;
+    out.stamp_s = scan.stamp_s;
+    out.has_times = scan.has_times;
+    for (std::size_t i = 0; i < scan.points.size(); ++i) {
+        const double r = scan.points[i].norm();
+        if (r <= min_range || r >= max_range) continue;
+        out.points.push_back(scan.points[i]);
+        out.times.push_back(scan.times[i]);
+        out.rings.push_back(scan.rings[i]);
+    }
+    return out;
+}
+
+void deskew(Scan& scan, const Vector6d& twist_per_s) {
+    if (!scan.has_times) return;
+    for (std::size_t i = 0; i < scan.points.size(); ++i)
+        scan.points[i] = se3_exp(scan.times[i] * twist_per_s) * scan.points[i];
+}
+
+std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size) {
+    std::unordered_set<Voxel, VoxelHash> seen;
+    seen.reserve(points.size());
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(points.size() / 4);
+    for (const Eigen::Vector3d& p : points)
+        if (seen.insert(voxel_of(p, voxel_size)).second) out.push_back(p);
+    return out;
+}
+
+std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
+                                         const Eigen::Isometry3d& T) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(points.size());
+    for (const Eigen::Vector3d& p : points)
+        out.push_back(T * p);
+    return out;
+}
+
+} // namespace slamfuse::algorithms::lidar

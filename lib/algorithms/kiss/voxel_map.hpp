@@ -1,0 +1,33 @@
+#pragma once
+// KISS-ICP's map: a hash of voxels (edge = voxel_size), each holding at most `max_points` points in world
+// coordinates; voxels farther than max_range from the sensor are dropped after each update.
+#include "algorithms/kiss/preprocess.hpp"
+
+#include <optional>
+#include <unordered_map>
+
+namespace slamfuse::algorithms::lidar {
+
+class VoxelMap {
+  public:
+    VoxelMap(double voxel_size, double max_range, std::size_t max_points)
+        : voxel_size_(voxel_size), max_range_(max_range), max_points_(max_points) {}
+
+    /// Adds world points (a full voxel takes no more) and removes voxels out of range of `origin`.
+    void update(const std::vector<Eigen::Vector3d>& world_points, const Eigen::Vector3d& origin);
+    /// The nearest map point within the 27 voxels around q, or nothing.
+    std::optional<Eigen::Vector3d> nearest(const Eigen::Vector3d& q) const;
+
+    bool empty() const { return voxels_.empty(); }
+    void clear() { voxels_.clear(); }
+    std::size_t size() const;
+    /// Every stored point.
+    std::vector<Eigen::Vector3d> points() const;
+
+  private:
+    double voxel_size_, max_range_;
+    std::size_t max_points_;
+    std::unordered_map<Voxel, std::vector<Eigen::Vector3d>, VoxelHash> voxels_;
+};
+
+} // namespace slamfuse::algorithms::lidar
