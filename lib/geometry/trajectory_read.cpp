@@ -153,6 +153,9 @@ Int128 parse_scaled_wide(std::string_view s) {
         throw bad();
     }
     exponent += 9;
+    if (digits == 0) return 0;
+    if (exponent > 40) throw std::invalid_argument("number out of range: '" + std::string(s) + "'");
+    if (exponent < -40) return 0; // at most 30 significant digits: below 10^-10 of the unit after scaling
     const Int128 limit = Int128(1) << 100;
     for (; exponent > 0; --exponent) {
         digits *= 10;

@@ -33,6 +33,9 @@ TEST_CASE("exact decimal stamps") {
     CHECK(parse_scaled_1e9("0.0000000014") == 1);
     CHECK_THROWS_AS(parse_scaled_1e9("1403715524907143168"), std::invalid_argument); // 1.4e27: too big
     CHECK_THROWS_AS(parse_scaled_1e9("12a"), std::invalid_argument);
+    CHECK(parse_scaled_1e9("0e999999999") == 0); // no billion-step loop
+    CHECK(parse_scaled_1e9("5e-999999999") == 0);
+    CHECK_THROWS_AS(parse_scaled_1e9("1e999999999"), std::invalid_argument);
     CHECK_THROWS_AS(parse_scaled_1e9(""), std::invalid_argument);
     CHECK(format_seconds(1706282470098386526) == "1706282470.098386526");
     CHECK(format_seconds(-1500000000) == "-1.500000000");
