@@ -50,7 +50,8 @@ def plot(out, dataset, rows, spec):
     head = ["set xlabel '%s %s'" % (p["kind"], p["param"]),
             "set ylabel 'ATE RMSE (m), mean of %d repeats'" % spec["repeats"],
             "set title '%s on %s'" % (spec["name"], dataset), "set key outside right", "set grid",
-            "set yrange [0:%g]" % (top * 1.05), "set datafile missing 'NaN'"]
+            "set yrange [0:%g]" % (top * 1.05), "set offsets graph 0.05, graph 0.05, 0, 0",
+            "set datafile missing 'NaN'"]
     body = "plot " + ", ".join(s for s, _ in series) + "\n" + "".join(d + "\ne\n" for d in data)
     for term, ext in (("pngcairo noenhanced size 900,500", "png"), ("svg noenhanced size 900,500", "svg")):
         script = "set terminal %s\nset output '%s.%s'\n%s\n%s" % (term, base, ext, "\n".join(head), body)
