@@ -62,7 +62,8 @@ void perturb_depth(const std::string& kind, const Values& v, cv::Mat& m, std::ui
         const double step = get(v, "step_m");
         each_valid(m, seed, [&](float& z, Rng&) { z = static_cast<float>(step * std::round(z / step)); });
     } else if (kind == "depth_range") {
-        const double lo = get(v, "min_m"), hi = get(v, "max_m");
+        // Compared as floats, the precision the depth is held in.
+        const float lo = static_cast<float>(get(v, "min_m")), hi = static_cast<float>(get(v, "max_m"));
         each_valid(m, seed, [&](float& z, Rng&) {
             if (z < lo || z > hi) z = 0;
         });

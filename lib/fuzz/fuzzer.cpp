@@ -355,8 +355,20 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
                 ? (image.depth_scale > 0 ? image.depth_scale : reader.sensor(h.sensor_id).depth_scale)
                 : 1.0;
         if (scale <= 0) throw std::runtime_error("depth record without a depth scale");
-        cv::Mat metres;
-        stream::as_mat(image).convertTo(metres, CV_32F, 1.0 / scale);
+        // raw / scale divided in double and rounded once to float, so that a raw value at a round
+        // number of metres (TUM: 4000 = 0.8 m) becomes the same float as that number in the config.
+        if (image.format != stream::PixelFormat::Depth16 && image.format != stream::PixelFormat::Mono16 &&
+            image.format != stream::PixelFormat::Depth32F)
+            throw std::runtime_error("depth perturbations need 16-bit or float depth, not " +
+                                     stream::to_string(image.format));
+        const cv::Mat raw_in = stream::as_mat(image);
+        cv::Mat metres(raw_in.size(), CV_32F);
+        if (image.format == stream::PixelFormat::Depth32F)
+            raw_in.copyTo(metres);
+        else
+            for (int y = 0; y < raw_in.rows; ++y)
+                for (int x = 0; x < raw_in.cols; ++x)
+                    metres.at<float>(y, x) = static_cast<float>(raw_in.at<std::uint16_t>(y, x) / scale);
         for (const Applied& a : applied)
             if (a.family == Family::Depth) perturb_depth(a.perturbation->kind, a.values, metres, a.seed);
         cv::Mat raw;

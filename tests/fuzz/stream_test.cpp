@@ -2,11 +2,14 @@
 // reproducibility across thread counts, and the slam-fuzz tool itself.
 #include "helpers.hpp"
 #include "sample_streams.hpp"
+#include "stream/opencv.hpp"
 #include "stream/writer.hpp"
 #include "support.hpp"
 
 #include <cstring>
 #include <doctest/doctest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <unistd.h>
 
@@ -310,4 +313,85 @@ TEST_CASE("fuzz stream: every example config parses and explains") {
         ++count;
     }
     CHECK(count >= 3);
+}
+
+TEST_CASE("fuzz stream: real TUM RGB-D frames through the stage: colour brightness and depth range limits") {
+    const std::string tum = test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy";
+    const std::vector<std::pair<std::string, std::string>> frames = {
+        {"1341841873.405959", "1341841873.405990"}, {"1341841873.441849", "1341841873.441855"}};
+    std::vector<cv::Mat> rgb, depth;
+    for (const auto& [r, d] : frames) {
+        cv::Mat bgr = cv::imread(tum + "/rgb/" + r + ".png", cv::IMREAD_COLOR);
+        REQUIRE_MESSAGE(!bgr.empty(), "cannot read TUM images (set SLAM_DATA)");
+        cv::Mat colour;
+        cv::cvtColor(bgr, colour, cv::COLOR_BGR2RGB);
+        rgb.push_back(colour);
+        depth.push_back(cv::imread(tum + "/depth/" + d + ".png", cv::IMREAD_UNCHANGED));
+        REQUIRE(depth.back().type() == CV_16U);
+    }
+    const int fd = test::bytes_fd({});
+    {
+        stream::Writer w(fd);
+        w.write(stream::StreamInfo{"tum", "fr3/teddy", tum, {}});
+        stream::SensorInfo cam;
+        cam.id = 0;
+        cam.name = "rgb";
+        cam.width = 640;
+        cam.height = 480;
+        cam.format = stream::PixelFormat::Rgb8;
+        w.write(cam);
+        stream::SensorInfo dep = cam;
+        dep.id = 1;
+        dep.kind = stream::SensorKind::Depth;
+        dep.name = "depth";
+        dep.format = stream::PixelFormat::Depth16;
+        dep.depth_scale = 5000;
+        w.write(dep);
+        for (std::uint64_t f = 0; f < frames.size(); ++f) {
+            const std::int64_t stamp = std::int64_t(f) * 33'000'000;
+            w.write(RecordType::Image, {0, f, stamp},
+                    stream::encode(stream::as_image(rgb[f], stream::PixelFormat::Rgb8)));
+            w.write(RecordType::Depth, {1, f, stamp},
+                    stream::encode(stream::as_image(depth[f], stream::PixelFormat::Depth16, 5000)));
+        }
+        w.finish();
+    }
+    std::vector<std::byte> input(static_cast<std::size_t>(::lseek(fd, 0, SEEK_END)));
+    ::lseek(fd, 0, SEEK_SET);
+    REQUIRE(::read(fd, input.data(), input.size()) == static_cast<ssize_t>(input.size()));
+    ::close(fd);
+
+    const auto out = test::read_records(test::fuzz_bytes(R"({"rules": [
+        {"sensors": "rgb", "frames": {"ids": [1]}, "perturb": [{"kind": "brightness", "delta": 50}]},
+        {"kinds": "depth", "perturb": [{"kind": "depth_range", "min_m": 0.8, "max_m": 1.6}]}]})",
+                                                         input));
+    const auto images = test::of_sensor(out, 0, kImage);
+    const auto depths = test::of_sensor(out, 1, static_cast<std::uint32_t>(RecordType::Depth));
+    REQUIRE(images.size() == 2);
+    REQUIRE(depths.size() == 2);
+    const cv::Mat same0 = stream::as_mat(stream::decode<stream::Image>(images[0].view()));
+    CHECK(cv::norm(same0, rgb[0], cv::NORM_INF) == 0); // frame 0 not selected: untouched
+    const cv::Mat bright = stream::as_mat(stream::decode<stream::Image>(images[1].view()));
+    std::size_t wrong = 0;
+    for (int y = 0; y < 480; ++y)
+        for (int x = 0; x < 640 * 3; ++x) {
+            const int a = rgb[1].ptr<std::uint8_t>(y)[x];
+            wrong += bright.ptr<std::uint8_t>(y)[x] != std::min(255, a + 50);
+        }
+    CHECK(wrong == 0);
+    for (std::size_t f = 0; f < 2; ++f) {
+        const auto image = stream::decode<stream::Image>(depths[f].view());
+        CHECK(image.depth_scale == 5000);
+        const cv::Mat limited = stream::as_mat(image);
+        std::size_t bad = 0, kept = 0;
+        for (int y = 0; y < 480; ++y)
+            for (int x = 0; x < 640; ++x) {
+                const int raw = depth[f].at<std::uint16_t>(y, x);
+                const int want = raw >= 4000 && raw <= 8000 ? raw : 0; // 0.8 m and 1.6 m at 5000 per metre
+                bad += limited.at<std::uint16_t>(y, x) != want;
+                kept += want != 0;
+            }
+        CHECK(bad == 0);
+        CHECK(kept > 10000);
+    }
 }
