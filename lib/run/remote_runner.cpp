@@ -50,7 +50,6 @@ class RemoteRunner final : public Runner {
         : options_(options), child_(options.command), writer_(child_.stdin_fd(), {.payload_crc = false}) {
         reader_ = std::thread([this] { read_replies(); });
         watchdog_ = std::thread([this] { watch(); });
-        handshake();
     }
 
     ~RemoteRunner() override {
@@ -126,7 +125,8 @@ class RemoteRunner final : public Runner {
         return poses;
     }
 
-  private:
+    /// Sends the request and checks the answer (outside the constructor, so a refusal still runs the
+    /// destructor that stops the threads).
     void handshake() {
         arm(60.0);
         try {
@@ -160,6 +160,7 @@ class RemoteRunner final : public Runner {
                            kCannotStart);
     }
 
+  private:
     template <class F> void send(F&& f) {
         try {
             f();
@@ -269,7 +270,9 @@ class RemoteRunner final : public Runner {
 
 std::unique_ptr<Runner> make_remote_runner(const RemoteOptions& options) {
     try {
-        return std::make_unique<RemoteRunner>(options);
+        auto runner = std::make_unique<RemoteRunner>(options);
+        runner->handshake();
+        return runner;
     } catch (const std::system_error& e) {
         throw cli::Failure("adapter " + options.label + " cannot run: " + e.what(), kCannotStart);
     }

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds an image without any registry: a root filesystem holding only slam-adapter and the shared libraries
+# it links (as ldd lists them, with the dynamic loader), imported with `docker import`. Its default command
+# `slam-adapter --idle` keeps a container alive for `docker exec -i NAME slam-adapter`.
+# The same recipe serves any adapter binary: pass it as ADAPTER (see README, "slam-run").
+# Usage: scripts/docker/build-image.sh ADAPTER TAG   (DOCKER_HOST selects the daemon)
+set -euo pipefail
+adapter="$1" tag="$2"
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+mkdir -p "$root/usr/local/bin" "$root/tmp"
+cp "$adapter" "$root/usr/local/bin/slam-adapter"
+# Every library ldd resolves (a path after "=>", or the loader given by its absolute path).
+ldd "$adapter" | awk '/=> \// {print $3} /^\t\// {print $1}' | while read -r lib; do
+  mkdir -p "$root$(dirname "$lib")"
+  cp -L "$lib" "$root$lib"
+done
+tar -C "$root" -cf "$root.tar" .
+docker import --change 'ENV PATH=/usr/local/bin' --change 'CMD ["/usr/local/bin/slam-adapter", "--idle"]' \
+  "$root.tar" "$tag" > /dev/null
+rm -f "$root.tar"
+echo "$tag"

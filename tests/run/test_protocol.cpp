@@ -1,0 +1,38 @@
+#include "run/protocol.hpp"
+
+#include <doctest/doctest.h>
+
+using namespace slamfuse;
+
+TEST_CASE("protocol: a request carries the algorithm and its parameters") {
+    const stream::StreamInfo info = run::encode_request({"gt", {{"final", "true"}, {"x", "1"}}});
+    CHECK(info.extra.at("slamfuse.adapter-protocol") == "1");
+    CHECK(info.extra.at("param.final") == "true");
+    const run::Request back = run::decode_request(info);
+    CHECK(back.algorithm == "gt");
+    CHECK(back.params == std::map<std::string, std::string>{{"final", "true"}, {"x", "1"}});
+}
+
+TEST_CASE("protocol: a hello carries the algorithm and the kinds it consumes") {
+    const run::Hello hello{"null", {stream::SensorKind::Camera, stream::SensorKind::Lidar}};
+    const stream::StreamInfo info = run::encode_hello(hello);
+    CHECK(info.extra.at("slamfuse.consumes") == "camera,lidar");
+    const run::Hello back = run::decode_hello(info);
+    CHECK(back.algorithm == "null");
+    CHECK(back.consumes == hello.consumes);
+}
+
+TEST_CASE("protocol: other versions, missing keys and the wrong role are refused clearly") {
+    stream::StreamInfo info = run::encode_hello({"gt", {}});
+    info.extra[run::kProtocolKey].assign(1, '2'); // (assign: GCC 12 warns falsely on = "2")
+    CHECK_THROWS_WITH(run::decode_hello(info),
+                      "the adapter speaks adapter protocol version 2, this build speaks 1");
+    info.extra.erase("slamfuse.adapter-protocol");
+    CHECK_THROWS_WITH(run::decode_hello(info),
+                      doctest::Contains("does not speak the slamfuse adapter protocol"));
+    // A program that echoes its input (cat) sends our own request back: not an adapter.
+    CHECK_THROWS_WITH(run::decode_hello(run::encode_request({"gt", {}})),
+                      "the adapter is not a slamfuse adapter (it answered as 'driver')");
+    CHECK_THROWS_WITH(run::decode_request(run::encode_hello({"gt", {}})),
+                      doctest::Contains("not a slamfuse driver"));
+}
