@@ -35,7 +35,10 @@ fails=0
 check() { # check NAME COMMAND...: runs it, counts a failure
   if "${@:2}"; then echo "ok    $1"; else echo "FAIL  $1"; fails=$((fails + 1)); fi
 }
-same_poses() { cmp -s <(python3 "$here/poses.py" "$1") <(python3 "$here/poses.py" "$2") && [ -s <(python3 "$here/poses.py" "$1") ]; }
+same_poses() { # same estimated poses (online and final), and there are 40 of them (20 frames, twice)
+  python3 "$here/poses.py" "$1" > "$dir/a.txt" && python3 "$here/poses.py" "$2" > "$dir/b.txt" &&
+    cmp -s "$dir/a.txt" "$dir/b.txt" && [ "$(wc -l < "$dir/a.txt")" = 40 ]
+}
 expect_error() { # expect_error CODE TEXT COMMAND...
   local code=0 err
   err=$("${@:3}" 2>&1 > /dev/null < "$dir/in.slf") || code=$?
