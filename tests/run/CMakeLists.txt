@@ -3,3 +3,6 @@ target_link_libraries(fault-adapter PRIVATE slam_run)
 slamfuse_add_tests(test_run test_params.cpp test_protocol.cpp test_process.cpp test_slam_run.cpp test_failures.cpp
   run_support.cpp LIBS slam_algorithms slam_run)
 add_dependencies(test_run slam-run slam-adapter fault-adapter stream-fixture)
+# The direct-call baseline of scripts/bench-run.sh.
+add_executable(run-bench run_bench.cpp)
+target_link_libraries(run-bench PRIVATE slam_algorithms slam_run)

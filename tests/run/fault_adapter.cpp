@@ -24,7 +24,10 @@ class Fault final : public run::Algorithm {
     void init(const std::map<std::uint16_t, stream::SensorInfo>&) override {}
     run::Output process(const stream::Record& record) override {
         if (record.header.frame_id == at_) {
-            if (mode_ == "segv") std::raise(SIGSEGV);
+            if (mode_ == "segv") {
+                std::signal(SIGSEGV, SIG_DFL); // a real crash, also under a sanitizer's handler
+                std::raise(SIGSEGV);
+            }
             if (mode_ == "exit") std::_Exit(7);
             if (mode_ == "hang")
                 for (;;)

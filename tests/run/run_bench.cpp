@@ -1,0 +1,44 @@
+// run-bench: the baseline of `make bench-run`: calls a built-in algorithm directly on every record of a
+// stream file it consumes (no slam-run, no output), and prints frames and nanoseconds in total.
+#include "cli/cli.hpp"
+#include "run/clock.hpp"
+#include "run/params.hpp"
+#include "run/registry.hpp"
+#include "stream/reader.hpp"
+
+#include <cstdio>
+#include <fcntl.h>
+#include <set>
+
+using namespace slamfuse;
+
+int main(int argc, char** argv) {
+    return cli::run("run-bench", [&]() -> int {
+        if (argc != 3) throw cli::UsageError("usage: run-bench ALGO STREAM_FILE");
+        const run::AlgorithmInfo& info = run::require_algorithm(argv[1]);
+        auto algorithm = info.make(run::resolve_params(info.params, {}, info.name));
+        stream::Reader reader(::open(argv[2], O_RDONLY));
+        std::set<std::uint64_t> frames;
+        bool begun = false;
+        std::int64_t total = 0;
+        while (const stream::Record* r = reader.next()) {
+            if (!stream::is_sensor_data(r->header.type) ||
+                !run::consumes(info, reader.sensor(r->header.sensor_id).kind))
+                continue;
+            if (!begun) {
+                std::map<std::uint16_t, stream::SensorInfo> sensors;
+                for (const auto& [id, s] : reader.sensors())
+                    if (run::consumes(info, s.kind)) sensors.emplace(id, s);
+                algorithm->init(sensors);
+                begun = true;
+            }
+            stream::prefault(r->payload);
+            const std::int64_t t0 = run::wall_now_ns();
+            algorithm->process(*r);
+            total += run::wall_now_ns() - t0;
+            frames.insert(r->header.frame_id);
+        }
+        std::printf("%zu %lld\n", frames.size(), static_cast<long long>(total));
+        return 0;
+    });
+}
