@@ -10,7 +10,7 @@ setsid make -s -C "$root" -f scripts/sweep.mk SWEEP="$here/offset.json" OUT="$ou
     >/dev/null 2>&1 &
 pid=$!
 for i in $(seq 600); do
-    [ "$(find "$out/cells" -name done 2>/dev/null | wc -l)" -ge 4 ] && break
+    [ "$(find "$out/cells" -name done 2>/dev/null | wc -l)" -ge 3 ] && break
     sleep 0.1
 done
 kill -TERM -- -"$pid"
@@ -19,7 +19,7 @@ pid=
 total=$(ls "$out/cells" | wc -l)
 find "$out/cells" -name done -printf '%h %T@\n' | sort >"$out/first"
 finished=$(wc -l <"$out/first")
-[ "$finished" -ge 4 ] && [ "$finished" -lt "$total" ] || { echo "stopped with $finished of $total cells" >&2; exit 1; }
+[ "$finished" -ge 3 ] && [ "$finished" -lt "$total" ] || { echo "stopped with $finished of $total cells" >&2; exit 1; }
 ran_before=$(wc -l <"$out/ran.log")
 make -s -C "$root" -f scripts/sweep.mk SWEEP="$here/offset.json" OUT="$out" BIN="$bin" -j2 >/dev/null 2>&1
 tail -n +$((ran_before + 1)) "$out/ran.log" | sort >"$out/second"

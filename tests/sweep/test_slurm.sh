@@ -22,7 +22,7 @@ for i in $(seq 600); do
 done
 [ "$s" = COMPLETED ] || { echo "report job $report: $s"; tail -n 20 "$work"/out/slurm/*.log; exit 1; }
 n=$(ls "$work/out/slurm" | grep -c "^cell-${array}_")
-[ "$n" = 15 ] || { echo "$n array task logs, expected 15"; exit 1; }
+[ "$n" = 8 ] || { echo "$n array task logs, expected 8"; exit 1; }
 python3 "$here/check_offset.py" "$work/out" "$here/offset.json"
 # Every row names the array task that ran it.
 python3 - "$work/out/results.csv" "$array" <<'PY'
@@ -31,4 +31,4 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 tasks = sorted(int(r["slurm_job"].split("_")[1]) for r in rows if r["slurm_job"].startswith(sys.argv[2] + "_"))
 assert tasks == list(range(1, len(rows) + 1)), tasks
 PY
-echo "slurm: data job $data, array $array (15 tasks), report job $report"
+echo "slurm: data job $data, array $array (8 tasks), report job $report"

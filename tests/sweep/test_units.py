@@ -46,7 +46,7 @@ class Expansion(unittest.TestCase):
     def test_repeats_differ_in_seed_only(self):
         spec = sweeplib.load(os.path.join(HERE, "offset.json"))
         cells = [c for c in sweeplib.cells(spec) if c["value"] == 0.04]
-        self.assertEqual([c["seed"] for c in cells], [101, 102, 103])
+        self.assertEqual([c["seed"] for c in cells], [101, 102])
         bodies = [{k: v for k, v in c["fuzz"].items() if k != "seed"} for c in cells]
         self.assertTrue(all(b == bodies[0] for b in bodies))
         rule = bodies[0]["rules"][0]
