@@ -137,8 +137,13 @@ TEST_CASE("bad input: one clear line and a documented exit code") {
     check("--gt " + gt + " --est " + dir + "/bad.txt", 1, dir + "/bad.txt:3: not a number: 'zero'");
     check("--gt " + gt + " --est " + dir + "/late.txt", 1, "no pose pairs within --max-dt");
     check("--gt " + gt + " --est " + dir + "/missing.txt", 1, dir + "/missing.txt: cannot open");
-    check("--gt " + gt + " --est bag:x.bag:/pose", 2,
-          "ROS bag inputs (bag:x.bag:/pose) are not supported yet");
+    const std::string bags = test::data_dir() + "/bags/";
+    check("--gt " + gt + " --est bag:" + bags + "ROS_example.bag:/pose", 1,
+          bags + "ROS_example.bag: no topic /pose (topics: groundtruth, ORB-SLAM, S-PTAM)");
+    check("--gt " + gt + " --est bag:" + bags + "tf_example.bag:/tf", 1,
+          bags + "tf_example.bag: compressed chunks (lz4) are not supported");
+    check("--gt " + gt + " --est bag:" + gt + ":/pose", 1, gt + ": not a ROS 1 bag (version 2.0)");
+    check("--gt " + gt + " --est bag:x.bag", 1, "bag:x.bag: expected bag:FILE:TOPIC");
     check("--gt " + gt + " --est " + gt + " --align affine", 2, "unknown alignment 'affine'");
     check("--gt " + gt + " --est " + gt + " --rpe-unit km", 2, "unknown --rpe-unit 'km'");
     check("--gt " + gt, 2, "file mode needs both --gt and --est");

@@ -80,6 +80,47 @@ def read_kitti(path, times=None):
     return stamps, poses
 
 
+def read_bag(path, topic):
+    """ROS 1 bag 2.0, uncompressed chunks, geometry_msgs/PoseStamped on `topic`."""
+    import struct
+    blob = open(os.path.join(DATA, path), "rb").read()
+    assert blob.startswith(b"#ROSBAG V2.0\n")
+
+    def fields(h):
+        out, i = {}, 0
+        while i < len(h):
+            (n,) = struct.unpack_from("<I", h, i)
+            k, v = h[i + 4:i + 4 + n].split(b"=", 1)
+            out[k] = v
+            i += 4 + n
+        return out
+
+    conns, msgs = set(), {}
+
+    def walk(buf):
+        i = 0
+        while i < len(buf):
+            (hl,) = struct.unpack_from("<I", buf, i)
+            h = fields(buf[i + 4:i + 4 + hl])
+            (dl,) = struct.unpack_from("<I", buf, i + 4 + hl)
+            data = buf[i + 8 + hl:i + 8 + hl + dl]
+            i += 8 + hl + dl
+            if h[b"op"] == b"\x05":
+                walk(data)
+            elif h[b"op"] == b"\x07" and h[b"topic"] == topic.encode():
+                conns.add(h[b"conn"])
+            elif h[b"op"] == b"\x02" and h[b"conn"] in conns:
+                _, sec, nsec, flen = struct.unpack_from("<IIII", data, 0)
+                v = struct.unpack_from("<7d", data, 16 + flen)
+                t = sec * 1_000_000_000 + nsec
+                if t not in msgs:
+                    msgs[t] = pose(quat_matrix(v[3], v[4], v[5], v[6]), v[0:3])
+
+    walk(blob[13:])
+    stamps = sorted(msgs)
+    return np.array(stamps, dtype=np.int64), [msgs[t] for t in stamps]
+
+
 def associate_nearest(ts_ref, ts_est, max_dt):
     """evo sync.associate_trajectories: each stamp of the shorter list takes argmin |dt| in the longer."""
     max_ns = round(max_dt * 1e9)
@@ -362,6 +403,9 @@ def main():
              extra_args=["--gt-times", k00t, "--est-times", k00t]),
         case("euroc V1_02 ns stamps", v102, "estimates/V102.txt", read_euroc(v102), read_tum("estimates/V102.txt")),
     ]
+    bag = "bags/ROS_example.bag"
+    cases.append(case("bag ORB-SLAM sim3", "bag:" + bag + ":groundtruth", "bag:" + bag + ":ORB-SLAM",
+                      read_bag(bag, "groundtruth"), read_bag(bag, "ORB-SLAM"), method="sim3"))
     json.dump({"generator": "tests/eval/reference_metrics.py", "cases": cases}, sys.stdout, indent=1)
     sys.stdout.write("\n")
 

@@ -57,7 +57,11 @@ TEST_CASE("real trajectories match the independent reference script") {
             std::string a = args[i];
             const bool is_path = i > 0 && std::find(path_options.begin(), path_options.end(),
                                                     std::string(args[i - 1])) != path_options.end();
-            cmd += " " + quote(is_path ? data + "/" + a : a);
+            if (is_path && a.rfind("bag:", 0) == 0)
+                a = "bag:" + data + "/" + a.substr(4);
+            else if (is_path)
+                a = data + "/" + a;
+            cmd += " " + quote(a);
         }
         const test::Run run = test::sh(cmd);
         INFO(cmd << "\n" << run.err);

@@ -1,6 +1,7 @@
 // slam-eval: trajectory metrics (APE, RPE, KITTI), input and run metrics, failure detection.
 #include "cli/options.hpp"
 #include "eval/stream_eval.hpp"
+#include "geometry/rosbag.hpp"
 #include "geometry/trajectory_io.hpp"
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
@@ -28,9 +29,12 @@ struct Options {
 
 geometry::Trajectory read(const std::string& path, const std::string& format, const std::string& times,
                           std::vector<std::string>& warnings) {
-    if (path.rfind("bag:", 0) == 0)
-        throw cli::UsageError("ROS bag inputs (" + path +
-                              ") are not supported yet: export the topic to a TUM file");
+    try {
+        std::string bag, topic;
+        if (geometry::parse_bag_spec(path, bag, topic)) return geometry::read_bag_trajectory(bag, topic);
+    } catch (const geometry::TrajectoryError& e) {
+        throw cli::Failure(e.what());
+    }
     geometry::ReadOptions o;
     o.format = geometry::trajectory_format_from_string(format);
     o.times_path = times;
