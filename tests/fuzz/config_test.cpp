@@ -1,4 +1,6 @@
+#include "fuzz/catalogue.hpp"
 #include "fuzz/config.hpp"
+#include "fuzz/schema.hpp"
 #include "fuzz/selection.hpp"
 #include "support.hpp"
 
@@ -133,4 +135,15 @@ TEST_CASE("fuzz config: slam-fuzz rejects a bad config with exit 2, the path, an
           std::string::npos);
     const auto missing = test::sh(test::bin("slam-fuzz") + " -c " + dir + "/none.json < /dev/null");
     CHECK(missing.exit_code == 2);
+}
+
+TEST_CASE(
+    "fuzz config: the JSON Schema in examples/ is the one slam-fuzz generates, with every perturbation") {
+    const auto bytes =
+        test::read_file(std::string(SLAMFUSE_SOURCE_DIR) + "/examples/fuzz-config.schema.json");
+    const std::string stored(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    const std::string generated = fuzz::json_schema();
+    CHECK(stored == generated); // regenerate with: slam-fuzz --schema > examples/fuzz-config.schema.json
+    for (const auto& k : fuzz::catalogue())
+        CHECK(generated.find("\"const\": \"" + k.name + "\"") != std::string::npos);
 }

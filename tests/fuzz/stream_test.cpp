@@ -306,6 +306,7 @@ TEST_CASE("fuzz stream: every example config parses and explains") {
     std::string file;
     int count = 0;
     while (files >> file) {
+        if (file.ends_with(".schema.json")) continue;
         CAPTURE(file);
         const auto run = test::sh(test::bin("slam-fuzz") + " --explain -c " + file + " < " + dir + "/in.slf");
         CHECK(run.exit_code == 0);

@@ -3,6 +3,7 @@
 #include "fuzz/catalogue.hpp"
 #include "fuzz/config.hpp"
 #include "fuzz/fuzzer.hpp"
+#include "fuzz/schema.hpp"
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
@@ -79,18 +80,23 @@ int main(int argc, char** argv) {
         CLI::App& app = *app_ptr;
         cli::StreamOptions io;
         std::string config_path;
-        bool explain = false, list = false;
+        bool explain = false, list = false, schema = false;
         int threads = 0;
         cli::add_input(app, io);
         cli::add_output(app, io);
         app.add_option("-c,--config", config_path, "the JSON config (docs/fuzz-config.md)");
         app.add_flag("--explain", explain, "list what would be applied to which frames; write no stream");
         app.add_flag("--list", list, "list every perturbation and its parameters");
+        app.add_flag("--schema", schema, "print the config's JSON Schema (slamfuse.fuzz/1)");
         app.add_option("-j,--threads", threads,
                        "threads for image work (0 = OpenCV's default); output is the same")
             ->check(CLI::Range(0, 256));
         int code = 0;
         if (!cli::parse(app, argc, argv, code)) return code;
+        if (schema) {
+            std::fputs(fuzz::json_schema().c_str(), stdout);
+            return cli::kOk;
+        }
         if (list) {
             list_perturbations();
             return cli::kOk;
