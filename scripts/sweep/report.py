@@ -36,9 +36,10 @@ def plot(out, dataset, rows, spec):
     data, series = [], []
     for a in algos:
         mine = sorted((r for r in rows if r["algorithm"] == a), key=lambda r: float(r["value"]))
-        data.append("\n".join("%s %s %s" % (r["value"], r["ate_rmse_mean"] or "NaN", r["ate_rmse_std"] or "0")
-                              for r in mine))
-        series.append(("'-' using 1:2 with linespoints lw 2 title '%s'" % a.replace("'", ""), None))
+        if any(num(r["ate_rmse_mean"]) is not None for r in mine):
+            data.append("\n".join("%s %s %s" % (r["value"], r["ate_rmse_mean"] or "NaN", r["ate_rmse_std"] or "0")
+                                  for r in mine))
+            series.append(("'-' using 1:2 with linespoints lw 2 title '%s'" % a.replace("'", ""), None))
         for cls in ("partial", "total"):
             pts = [r for r in mine if r["failure"] == cls]
             if pts:
@@ -46,6 +47,8 @@ def plot(out, dataset, rows, spec):
                 pt, colour, label = MARK[cls]
                 series.append(("'-' using 1:2 with points pt %s ps 2 lc rgb '%s' title '%s %s'"
                                % (pt, colour, a.replace("'", ""), label), None))
+    if not series:
+        return None  # nothing ran to completion: no curve, no failure to mark
     p = spec["perturbation"]
     head = ["set xlabel '%s %s'" % (p["kind"], p["param"]),
             "set ylabel 'ATE RMSE (m), mean of %d repeats'" % spec["repeats"],
@@ -80,7 +83,8 @@ def main(argv):
     plots = []
     for dataset in dict.fromkeys(r["dataset"] for r in summary):
         base = plot(out, dataset, [r for r in summary if r["dataset"] == dataset], spec)
-        plots.append(os.path.relpath(base, out))
+        if base:
+            plots.append(os.path.relpath(base, out))
     for b in breaks:
         b["partial_from"] = b["partial_from"] or "none in range"
         b["total_from"] = b["total_from"] or "none in range"
@@ -101,6 +105,8 @@ def main(argv):
             "<p>Rows: <a href='results.csv'>results.csv</a> (one per cell), <a href='summary.csv'>summary.csv</a>, "
             "<a href='breakpoints.csv'>breakpoints.csv</a>.</p>", "<h2>Error against perturbation value</h2>"]
     page += ["<p><img src='%s.svg' alt='%s'></p>" % (html.escape(b), html.escape(b)) for b in plots]
+    if not plots:
+        page.append("<p>No cell has finished yet: nothing to plot.</p>")
     page += ["<h2>Breakpoints (where failure begins, going outward from the baseline)</h2>",
              table(breaks, ["algorithm", "dataset", "baseline", "side", "partial_from", "total_from"]),
              "<h2>Per value</h2>",

@@ -11,6 +11,7 @@ done
 work=$(mktemp -d /tmp/sweep-slurm.XXXXXX)
 chmod 755 "$work" # munged needs every folder above its socket open to all
 trap '"$here/slurm-cluster.sh" stop "$work/cluster"; rm -rf "$work"' EXIT
+trap 'exit 1' INT TERM # the EXIT trap stops the cluster then too
 "$here/slurm-cluster.sh" start "$work/cluster"
 export SLURM_CONF=$work/cluster/slurm.conf
 read -r data array report < <(BIN=$bin "$here/../../scripts/sweep/slurm-submit.sh" "$here/offset.json" "$work/out")
