@@ -5,7 +5,8 @@
 #  1. pass-through: a config that selects nothing, `slam-fuzz < file | cat > /dev/null`, against
 #     `cat file | cat > /dev/null` (throughput ratio, target >= 0.90).
 #  2. box blur k=5 on 640x480 mono frames, single thread: slam-fuzz against fuzz-bench-baseline, which
-#     reads the same mapped stream and calls cv::blur on every image in a loop (target >= 0.90).
+#     reads the same mapped stream and calls cv::blur on every image in a loop (target >= 0.90). The
+#     stream holds 200 images and, as stream-fixture makes them, 200 depth images slam-fuzz forwards.
 #  3. LiDAR dropout 0.3 on 120 000-point scans: scans per second.
 set -euo pipefail
 build=$(cd "${1:-build}" && pwd)
@@ -18,6 +19,7 @@ cmake --build "$build" --target slam-fuzz stream-fixture fuzz-bench-baseline >/d
 
 # Streams (kept in the build dir between runs).
 [ -s "$work/mixed.slf" ] || "$bin/stream-fixture" make --frames 200 --width 640 --height 480 --points 20000 >"$work/mixed.slf"
+[ -s "$work/images.slf" ] || "$bin/stream-fixture" make --frames 200 --width 640 --height 480 --points 1 >"$work/images.slf"
 [ -s "$work/lidar.slf" ] || "$bin/stream-fixture" make --frames 60 --width 16 --height 8 --points 120000 >"$work/lidar.slf"
 cat >"$work/nothing.json" <<'J'
 {"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera", "depth", "lidar", "imu"], "frames": {"ids": [1000000]},
@@ -29,7 +31,7 @@ J
 cat >"$work/dropout.json" <<'J'
 {"schema": "slamfuse.fuzz/1", "seed": 1, "rules": [{"kinds": "lidar", "perturb": [{"kind": "dropout", "probability": 0.3}]}]}
 J
-cat "$work/mixed.slf" "$work/lidar.slf" >/dev/null # warm the page cache
+cat "$work/mixed.slf" "$work/images.slf" "$work/lidar.slf" >/dev/null # warm the page cache
 mixed_bytes=$(stat -c %s "$work/mixed.slf")
 frames=200
 scans=60
@@ -55,8 +57,9 @@ def best(command):
 mixed, lidar = f"{work}/mixed.slf", f"{work}/lidar.slf"
 cat = best(f"cat {mixed} | cat > /dev/null")
 passthrough = best(f"{bin}/slam-fuzz -c {work}/nothing.json < {mixed} | cat > /dev/null")
-baseline = best(f"{bin}/fuzz-bench-baseline 5 < {mixed} > /dev/null")
-blur = best(f"{bin}/slam-fuzz --threads 1 -c {work}/blur5.json < {mixed} > /dev/null")
+images = f"{work}/images.slf"
+baseline = best(f"{bin}/fuzz-bench-baseline 5 < {images} > /dev/null")
+blur = best(f"{bin}/slam-fuzz --threads 1 -c {work}/blur5.json < {images} > /dev/null")
 dropout = best(f"{bin}/slam-fuzz --threads 1 -c {work}/dropout.json < {lidar} > /dev/null")
 ratio = lambda base, x, key: round(base[key] / x[key], 3)
 scans = int(os.environ["scans"])
