@@ -158,14 +158,23 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
                                    " final (optimised) estimates");
 
     if (!est.empty() && !c.gt.empty()) {
-        summary.trajectory = evaluate_trajectory(c.gt, est, config.trajectory);
-        summary.frames = frame_rows(*summary.trajectory, est, est_frames);
-        for (auto& w : summary.trajectory->warnings)
-            summary.warnings.push_back(w);
+        // A run too short to evaluate (a crash after two frames) still gets its failure detected and its
+        // stream forwarded complete: the trajectory metrics are skipped with a warning.
+        try {
+            summary.trajectory = evaluate_trajectory(c.gt, est, config.trajectory);
+            summary.frames = frame_rows(*summary.trajectory, est, est_frames);
+            for (auto& w : summary.trajectory->warnings)
+                summary.warnings.push_back(w);
+        } catch (const std::runtime_error& e) {
+            summary.trajectory.reset();
+            summary.warnings.push_back(std::string("no trajectory metrics: ") + e.what());
+        }
     } else {
         summary.warnings.push_back(est.empty()
                                        ? "the stream has no estimated poses: no trajectory metrics"
                                        : "the stream has no ground-truth poses: no trajectory metrics");
+    }
+    if (!summary.trajectory) {
         for (std::size_t i = 0; i < est.size(); ++i)
             summary.frames.push_back({est.stamps_ns[i], est_frames[i], kNaN, kNaN, {}, {}, kNaN});
     }

@@ -20,6 +20,7 @@ using nlohmann::json;
 namespace {
 
 constexpr int kFrames = 10;
+int frames_written = kFrames;
 
 /// Camera 16x8: left half 0, right half 100 (brightness 50, contrast 50; Sobel x gives 4 x 100 on the
 /// two columns beside the edge: Tenengrad 2 x 8 x 400 / 128 = 50). Depth 4x2 with 2 of 8 pixels empty.
@@ -51,7 +52,7 @@ void write_test_stream(const std::string& path, bool finish) {
                 pixels[y * 16 + x] = x < 8 ? 0 : 100;
         const std::vector<std::uint16_t> depth_px{0, 5000, 5000, 5000, 5000, 0, 5000, 5000};
         const std::vector<Point> points{{1, 0, 0, 0, 0, 0, 0}, {0, 2, 0, 0, 0, 0, 0}, {0, 0, 3, 0, 0, 0, 0}};
-        for (int f = 0; f < kFrames; ++f) {
+        for (int f = 0; f < frames_written; ++f) {
             const std::int64_t stamp = 1'000'000'000 + f * 100'000'000LL;
             const auto meta = [&](std::uint16_t id) { return RecordMeta{id, std::uint64_t(f), stamp}; };
             if (f == 3) w.write(meta(0), Perturbation{"r1", "blur", {{"k", 5}}});
@@ -193,4 +194,28 @@ TEST_CASE("a truncated stream: exit 3, and every good record still forwarded") {
     }
     ::close(fd);
     CHECK(poses == kFrames);
+}
+
+TEST_CASE("a run too short to evaluate still reports its failure and forwards a complete stream") {
+    const std::string dir = test::temp_dir();
+    frames_written = 2; // two poses: too few for an se3 alignment
+    write_test_stream(dir + "/short.slf", true);
+    frames_written = kFrames;
+    const test::Run r = test::sh(test::bin("slam-eval") + " --json --fail-time 0.0015 --emit-stream " + dir +
+                                 "/out.slf -i " + dir + "/short.slf");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("warning: no trajectory metrics: too few pairs for an alignment: 2 (need 3)") !=
+          std::string::npos);
+    const json j = json::parse(r.out);
+    CHECK_FALSE(j.contains("ape"));
+    CHECK(j["failure"]["first_frame"] == 1); // frame 1 took 2 ms
+    const int fd = ::open((dir + "/out.slf").c_str(), O_RDONLY);
+    Reader reader(fd);
+    int metrics = 0;
+    while (const Record* rec = reader.next())
+        metrics += rec->type() == RecordType::Metric;
+    CHECK(reader.complete());
+    CHECK(metrics == 2);
+    ::close(fd);
 }
