@@ -23,7 +23,8 @@ YamlLite read_yaml_lite(const std::string& path) {
     std::ifstream in(path);
     YamlLite y;
     y.path = path;
-    std::string line, parent, open_key, open_text;
+    std::string line, parent, open_key, open_text,
+        block_key; // block_key: a key whose value is a "- [..]" block
     while (std::getline(in, line)) {
         line = strip_comment(line);
         if (!open_key.empty()) { // continuation of a [..] list
@@ -35,6 +36,16 @@ YamlLite read_yaml_lite(const std::string& path) {
             continue;
         }
         if (trim(line).empty() || line[0] == '%' || trim(line) == "---") continue;
+        if (!block_key.empty() &&
+            trim(line).front() == '-') { // Kalibr matrices: one "- [a, b, c, d]" per row
+            std::string row = trim(trim(line).substr(1));
+            for (char& c : row)
+                if (c == '[' || c == ']') c = ' ';
+            std::string& v = y.values[block_key];
+            v += (v.empty() ? "" : ", ") + row;
+            continue;
+        }
+        block_key.clear();
         const auto colon = line.find(':');
         if (colon == std::string::npos) continue;
         const bool indented = line[0] == ' ' || line[0] == '\t';
@@ -43,7 +54,10 @@ YamlLite read_yaml_lite(const std::string& path) {
         if (!indented) parent.clear();
         const std::string full = indented && !parent.empty() ? parent + "." + key : key;
         if (value.empty()) {
-            if (!indented) parent = key;
+            if (!indented)
+                parent = key;
+            else
+                block_key = full;
             continue;
         }
         if (value.front() == '[' && value.find(']') == std::string::npos) {

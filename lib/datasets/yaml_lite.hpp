@@ -1,6 +1,7 @@
 #pragma once
 // Just enough YAML for Kalibr/EuRoC sensor files: `key: value`, `key: [a, b, ...]` (possibly over several
-// lines), and one level of nesting (`T_BS:` then `  data: [...]`), addressed as "T_BS.data".
+// lines), one level of nesting (`T_BS:` then `  data: [...]`), addressed as "T_BS.data", and Kalibr's
+// block matrices (`  T_cam_imu:` then `  - [a, b, c, d]` rows), read as one list of numbers.
 #include <map>
 #include <string>
 #include <vector>

@@ -5,6 +5,7 @@
 #include "datasets/kitti.hpp"
 #include "datasets/synthetic/generator.hpp"
 #include "datasets/tum.hpp"
+#include "datasets/uzh_fpv.hpp"
 #include "stream/reader.hpp"
 #include "stream/summary.hpp"
 #include "stream/writer.hpp"
@@ -84,6 +85,15 @@ int main(int argc, char** argv) {
         euroc_cmd->add_option("--groundtruth", euroc.groundtruth,
                               "ground truth as a TUM or EuRoC trajectory file");
 
+        datasets::UzhFpvOptions uzh;
+        auto* uzh_cmd =
+            app.add_subcommand("uzh-fpv", "UZH-FPV text layout (left_images.txt, imu.txt, groundtruth.txt)");
+        uzh_cmd->add_option("path", uzh.path, "the sequence folder")->required();
+        uzh_cmd->add_option("--calibration", uzh.calibration,
+                            "Kalibr camchain-imucam yaml (default: *camchain*.yaml in the folder)");
+        uzh_cmd->add_option("--groundtruth", uzh.groundtruth,
+                            "ground truth file (default: groundtruth.txt in the folder)");
+
         datasets::synthetic::GeneratorConfig synth;
         std::string sensors = "lidar,rgbd,imu", shape = "loop";
         auto* synth_cmd = app.add_subcommand(
@@ -128,7 +138,7 @@ int main(int argc, char** argv) {
         export_cmd->add_option("--image-sensor", exp.image_sensors,
                                "only these camera/depth sensors (repeatable)");
 
-        for (auto* sub : {kitti_cmd, tum_cmd, euroc_cmd, synth_cmd})
+        for (auto* sub : {kitti_cmd, tum_cmd, euroc_cmd, uzh_cmd, synth_cmd})
             cli::add_output(*sub, io);
 
         int code = 0;
@@ -139,6 +149,8 @@ int main(int argc, char** argv) {
         if (*tum_cmd) return convert(io, argc, argv, [&](auto& c) { return datasets::convert_tum(tum, c); });
         if (*euroc_cmd)
             return convert(io, argc, argv, [&](auto& c) { return datasets::convert_euroc(euroc, c); });
+        if (*uzh_cmd)
+            return convert(io, argc, argv, [&](auto& c) { return datasets::convert_uzh_fpv(uzh, c); });
         if (*export_cmd) {
             if (exp.what != "gt" && exp.what != "est")
                 throw cli::UsageError("--what must be gt or est, not '" + exp.what + "'");
