@@ -1,0 +1,2 @@
+add_executable(slam-diagnose main.cpp)
+target_link_libraries(slam-diagnose PRIVATE slam_cli slam_diagnose)
