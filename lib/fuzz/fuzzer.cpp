@@ -12,7 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <deque>
 #include <sstream>
 
 namespace slamfuse::fuzz {
@@ -287,7 +287,6 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
     if (applied.empty()) {
         out.forward(record);
         remember();
-        ++stats_.forwarded;
         return;
     }
 
@@ -320,10 +319,8 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
         out.writer().write(stream::RecordMeta{h.sensor_id, h.frame_id, meta.stamp_ns},
                            stream::Perturbation{a.rule->name, a.perturbation->kind, a.values});
     if (dropped) {
-        ++stats_.dropped;
         return;
     }
-    ++stats_.perturbed;
 
     stream::Record working = record;
     working.payload = source;

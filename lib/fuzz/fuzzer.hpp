@@ -5,7 +5,6 @@
 #include "fuzz/selection.hpp"
 #include "stream/records.hpp"
 
-#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -19,10 +18,6 @@ struct Record;
 } // namespace slamfuse::stream
 
 namespace slamfuse::fuzz {
-
-struct FuzzStats {
-    std::uint64_t forwarded = 0, perturbed = 0, dropped = 0;
-};
 
 class Fuzzer {
   public:
@@ -48,8 +43,6 @@ class Fuzzer {
     /// What would be applied to which frames (needs the index and the sensors).
     std::string explain(const std::map<std::uint16_t, stream::SensorInfo>& sensors);
 
-    const FuzzStats& stats() const { return stats_; }
-
   private:
     struct Binding;
     struct SensorState;
@@ -60,7 +53,6 @@ class Fuzzer {
     std::vector<Selection> selections_; // one per rule
     std::map<std::uint16_t, std::unique_ptr<SensorState>> sensors_;
     std::optional<std::int64_t> t0_ns_;
-    FuzzStats stats_;
 };
 
 } // namespace slamfuse::fuzz
