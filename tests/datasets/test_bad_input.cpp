@@ -86,8 +86,9 @@ TEST_CASE("bad input: tum image that is not a PNG, records before it still arriv
     const auto r = test::sh(test::bin("slam-convert") + " tum " + dir + " -o " + out);
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("rgbbad/x.png: unreadable image") != std::string::npos);
-    const auto info = test::sh(test::bin("slam-convert") + " info --json -i " + out);
+    auto info = test::sh(test::bin("slam-convert") + " info --json -i " + out);
     CHECK(info.exit_code == 3);
+    std::erase_if(info.out, [](char ch) { return ch == ' ' || ch == '\n'; }); // compact or pretty JSON alike
     CHECK(info.out.find("\"complete\":false") != std::string::npos);
     CHECK(info.out.find("\"frames\":5") != std::string::npos); // the five good frames went out
 }
