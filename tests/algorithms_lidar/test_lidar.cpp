@@ -31,7 +31,7 @@ const std::string& kitti_stream() {
     static const std::string path = [] {
         const std::string p = temp_dir() + "/kitti_lidar.slam";
         const Run r = sh(bin("slam-convert") + " kitti --no-images '" + slice_dir() + "' > '" + p + "'");
-        REQUIRE_MESSAGE(r.code == 0, r.err);
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         return p;
     }();
     return path;
@@ -41,7 +41,7 @@ const std::string& kitti_stream() {
 std::string run_algorithm(const std::string& stream, const std::string& algorithm) {
     const std::string out = stream + "." + algorithm + ".slam";
     const Run r = sh(bin("slam-run") + " " + algorithm + " < '" + stream + "' > '" + out + "'");
-    REQUIRE_MESSAGE(r.code == 0, r.err);
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
     return out;
 }
 
@@ -50,7 +50,7 @@ std::string run_algorithm(const std::string& stream, const std::string& algorith
 nlohmann::json evaluate(const std::string& run_output, const std::string& align) {
     const Run r = sh(bin("slam-eval") + " --json --associate nearest --max-dt 0.03 --align " + align +
                      " < '" + run_output + "'");
-    REQUIRE_MESSAGE(r.code == 0, r.err);
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
     return nlohmann::json::parse(r.out);
 }
 
@@ -152,8 +152,11 @@ TEST_CASE("kiss reports damaged scans lost and carries on") {
     }
     CHECK(posed.count(12)); // NaN points are dropped; the rest tracks
     CHECK(posed.size() == 37);
-    REQUIRE(events.count(13));
-    CHECK(events[13].front() == stream::EventKind::Relocalised);
+    for (std::uint64_t back : {12u, 21u}) { // the first good scan after lost ones
+        CAPTURE(back);
+        REQUIRE(events.count(back));
+        CHECK(events[back].front() == stream::EventKind::Relocalised);
+    }
 
     // Carrying on means carrying on well: the 37 tracked frames still meet the accuracy target.
     const nlohmann::json j = evaluate(out, "se3");

@@ -19,7 +19,7 @@ struct KissConfig {
     std::size_t max_points_per_voxel = 20;
     double initial_sigma = 2.0;    // metres, before any model deviation is known
     double min_motion = 0.1;       // metres; slower scans do not update the threshold
-    double min_inlier_ratio = 0.3; // below it the scan does not overlap the map: lost
+    double min_inlier_ratio = 0.7; // below it the scan does not overlap the map: lost (KITTI: 0.96-1.0)
     int lost_before_restart = 3;   // consecutive lost scans after which a new map starts
 };
 
