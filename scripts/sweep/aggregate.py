@@ -88,6 +88,9 @@ def cell_row(spec, cell, cell_dir):
                    pairs=fmt(traj.get("pairs")), frames=fmt(timing.get("frames")),
                    compute_total_s=fmt(timing.get("total_s")), compute_mean_ms=fmt(cms.get("mean")),
                    compute_max_ms=fmt(cms.get("max")))
+        if "ape" not in traj:  # nothing to measure the error with is a failure of the cell
+            notes = [w for w in ev.get("warnings", []) if "trajectory" in w]
+            why.append(notes[0] if notes else "no trajectory metrics")
         failure = ev.get("failure") or {}
         if failure.get("failed"):
             why.append(failure.get("reason") or "failure criterion met")
