@@ -59,6 +59,9 @@ $(BENCHES): bench-%: build
 demo: build
 	scripts/demo.sh $(BUILD)
 
+# Perturbation sweeps: sweep-demo, sweep-report (docs/sweeps.md).
+include scripts/sweep-targets.mk
+
 format:
 	find lib tools tests bench fuzz -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
 
