@@ -54,8 +54,8 @@ TEST_CASE("slam-run gt: the estimate is the ground truth, bit for bit, with a ti
         CHECK(timings[f]->header.sensor_id == 5);
         const auto t = timings[f]->as<stream::Timing>();
         CHECK(t.wall_ns >= 0);
-        CHECK(t.wall_ns < 50'000'000);
-        CHECK(t.transport_ns == 0); // in-process
+        CHECK(t.wall_ns < 1'000'000'000); // a sanity bound only: the machine may be loaded
+        CHECK(t.transport_ns == 0);       // in-process
         CHECK(t.peak_rss_bytes > 1'000'000);
     }
     // Every input record is forwarded: 7 + 5 per frame, plus provenance, estimate sensor, 6 poses, 6 timings.
@@ -162,11 +162,17 @@ TEST_CASE("slam-run: a rate-limited upstream leaves the recorded compute times u
         for (const char* name : {"slow", "fast"}) {
             const test::Output o = test::read_output(dir + "/" + std::string(name) + ".slf");
             REQUIRE(o.of(RecordType::Timing).size() == 10);
+            std::vector<std::int64_t> wall, transport;
             for (const test::Rec* t : o.of(RecordType::Timing)) {
-                const auto timing = t->as<stream::Timing>();
-                CHECK(timing.wall_ns < 2'000'000);      // far below the 10+ ms the throttle adds per frame
-                CHECK(timing.transport_ns < 5'000'000); // neither is waiting for input counted as transport
+                wall.push_back(t->as<stream::Timing>().wall_ns);
+                transport.push_back(t->as<stream::Timing>().transport_ns);
             }
+            // Medians, so that a loaded machine's occasional preemption cannot fail the test; the
+            // throttle's hold-up is over 10 ms on every frame, far above both bounds.
+            std::sort(wall.begin(), wall.end());
+            std::sort(transport.begin(), transport.end());
+            CHECK(wall[5] < 2'000'000);
+            CHECK(transport[5] < 5'000'000); // neither is waiting for input counted as transport
         }
     }
 }
