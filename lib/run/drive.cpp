@@ -40,6 +40,7 @@ class Driver {
         flush_timing();
         if (runner_) {
             try {
+                if (!begun_) begin(); // no record of a consumed kind came: a required sensor is missing
                 for (const FinalPose& p : runner_->finish()) {
                     write_pose({estimate_id(), p.frame_id, p.stamp_ns}, p.pose, stream::kPoseFinal);
                     ++summary_.final_poses;
@@ -71,13 +72,7 @@ class Driver {
             ++summary_.frames;
         }
         try {
-            if (!begun_) {
-                std::map<std::uint16_t, stream::SensorInfo> sensors;
-                for (const auto& [id, sensor] : input_.sensors())
-                    if (runner_->consumes(sensor.kind)) sensors.emplace(id, sensor);
-                begun_ = true;
-                runner_->begin(sensors);
-            }
+            if (!begun_) begin();
             const Step step = runner_->process(r);
             if (step.output.pose) {
                 write_pose(meta, *step.output.pose, 0);
@@ -92,6 +87,15 @@ class Driver {
             flush_timing();
             record_failure(e, meta);
         }
+    }
+
+    /// The algorithm's initialisation, with the stream's sensors of the kinds it consumes.
+    void begin() {
+        std::map<std::uint16_t, stream::SensorInfo> sensors;
+        for (const auto& [id, sensor] : input_.sensors())
+            if (runner_->consumes(sensor.kind)) sensors.emplace(id, sensor);
+        begun_ = true;
+        runner_->begin(sensors);
     }
 
     void restart(const stream::RecordMeta& meta) {
