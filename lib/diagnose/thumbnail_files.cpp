@@ -53,7 +53,7 @@ std::vector<ThumbFile> write_thumbnails(const std::string& dir, const RunData& r
                                         const OutputConfig& o) {
     std::vector<ThumbFile> out;
     if (run.thumbnails.empty() && run.scans.empty()) return out;
-    std::filesystem::create_directories(dir + "/thumbs");
+    if (!d.windows.empty()) std::filesystem::create_directories(dir + "/thumbs");
     for (std::size_t wi = 0; wi < d.windows.size() && wi < o.thumb_windows; ++wi) {
         const Window& w = d.windows[wi];
         const std::uint64_t centre = w.frames.front().frame;

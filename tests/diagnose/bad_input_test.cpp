@@ -3,9 +3,19 @@
 
 #include <doctest/doctest.h>
 #include <filesystem>
+#include <set>
 
 using namespace slamfuse::test;
 namespace fs = std::filesystem;
+
+namespace {
+std::set<std::pair<int, int>> windows_of(const nlohmann::json& j) {
+    std::set<std::pair<int, int>> out;
+    for (const auto& w : j["windows"])
+        out.insert({w["first_frame"].get<int>(), w["last_frame"].get<int>()});
+    return out;
+}
+} // namespace
 
 TEST_CASE("diagnose bad input: a stream without metric records (never through slam-eval)") {
     InjectedFailure spec;
@@ -15,10 +25,9 @@ TEST_CASE("diagnose bad input: a stream without metric records (never through sl
     REQUIRE(d.run.exit_code == 0);
     CHECK(d.run.err.find("slam-diagnose: warning: no metric records") != std::string::npos);
     CHECK(d.run.err.find("slam-eval --emit-stream -") != std::string::npos);
-    // Still possible: events (lost at 27, relocalised at 35), the estimate's jump back at 35, timings, plots.
-    REQUIRE(d.json["windows"].size() == 1);
-    CHECK(d.json["windows"][0]["first_frame"] == 24);
-    CHECK(d.json["windows"][0]["last_frame"] == 38);
+    // Still possible: events (lost at 27, relocalised at 35) and the estimate's jump back at 35, each with
+    // 3 frames either side (no APE fills the frames between), timings, plots.
+    CHECK(windows_of(d.json) == std::set<std::pair<int, int>>{{24, 30}, {32, 38}});
     CHECK(d.json["correlations"].empty());
     CHECK(fs::exists(d.out + "/plots/timeline.png"));
     CHECK(fs::exists(d.out + "/plots/trajectory.png"));
@@ -34,7 +43,7 @@ TEST_CASE("diagnose bad input: a stream without ground truth (no APE/RPE)") {
     CHECK(d.run.err.find("warning: no ground truth") != std::string::npos);
     CHECK(d.run.err.find("slam-convert") != std::string::npos);
     CHECK(d.json["primary_error"].is_null());
-    REQUIRE(d.json["windows"].size() == 1); // from the events and the pose jump
+    REQUIRE(windows_of(d.json) == std::set<std::pair<int, int>>{{24, 30}, {32, 38}}); // events, pose jump
     const auto& b = d.json["windows"][0]["metrics"];
     bool brightness = false;
     for (const auto& m : b)

@@ -2,6 +2,7 @@
 // exists in the repo yet), on the same values as a per-frame CSV, and through the real tools.
 #include "support_diag.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <doctest/doctest.h>
@@ -163,7 +164,7 @@ TEST_CASE("diagnose end to end: stream-fixture | slam-fuzz darkening frames 10-1
     const Run r =
         sh(bin("stream-fixture") + " make --frames 30 --width 64 --height 48 | " + bin("slam-fuzz") + " -c " +
            dir + "/dark.json | " + bin("slam-run") + " gt | " + bin("slam-eval") +
-           " --emit-stream - 2>/dev/null | " + bin("slam-diagnose") + " -o " + dir + "/diag");
+           " --align origin --emit-stream - 2>/dev/null | " + bin("slam-diagnose") + " -o " + dir + "/diag");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     const auto j = json_of(dir + "/diag/diagnosis.json");
@@ -174,9 +175,34 @@ TEST_CASE("diagnose end to end: stream-fixture | slam-fuzz darkening frames 10-1
     for (const auto& c : j["correlations"])
         CHECK(c["best"]["spearman"].is_null());
     CHECK(j["warnings"].empty());
-    // The brightness slam-eval measured dropped by 100 on exactly the perturbed frames (sample pixels
-    // (7f + 3x + 5y) mod 256 are mostly above 100, so the mean falls by a little under 100).
-    const std::string data = text_of(dir + "/diag/plots/data/frames.dat");
-    CHECK(data.find("perturbed_brightness") != std::string::npos);
+    // The brightness slam-eval measured falls on exactly the perturbed frames: sample pixels are
+    // (7f + 3x + 5y) mod 256, so a delta of -100 (saturating) takes the mean down by tens of levels.
+    std::istringstream data(text_of(dir + "/diag/plots/data/frames.dat"));
+    std::string line;
+    std::getline(data, line);
+    std::vector<std::string> head;
+    {
+        std::istringstream h(line.substr(2));
+        for (std::string w; h >> w;)
+            head.push_back(w);
+    }
+    const auto column = std::find(head.begin(), head.end(), "brightness") - head.begin();
+    const auto perturbed = std::find(head.begin(), head.end(), "perturbed_brightness") - head.begin();
+    REQUIRE(column < static_cast<long>(head.size()));
+    REQUIRE(perturbed < static_cast<long>(head.size()));
+    std::vector<double> brightness;
+    for (int f = 0; std::getline(data, line); ++f) {
+        std::istringstream row(line);
+        std::vector<std::string> cells;
+        for (std::string w; row >> w;)
+            cells.push_back(w);
+        brightness.push_back(std::stod(cells[column]));
+        CHECK(std::stod(cells[perturbed]) == (f >= 10 && f <= 14 ? 1 : 0));
+    }
+    REQUIRE(brightness.size() == 30);
+    for (int f = 10; f <= 14; ++f) {
+        CHECK(brightness[f] < brightness[9] - 40);
+        CHECK(brightness[f] < brightness[15] - 40);
+    }
     CHECK(fs::exists(dir + "/diag/report.html"));
 }

@@ -38,7 +38,7 @@ int attribute(const std::string& dom, const std::string& name) {
 }
 
 bool console_messages(const Run& r) {
-    return r.err.find(":CONSOLE(") != std::string::npos;
+    return r.err.find(":CONSOLE") != std::string::npos;
 }
 
 } // namespace
