@@ -15,7 +15,7 @@ endif
 # Debian 12 packages the project needs: one list per concern in scripts/packages/*.txt ('#' comments).
 DEB_PACKAGES := $(shell sed -e 's/\#.*//' scripts/packages/*.txt | sort -u)
 
-.PHONY: all build deps test demo sanitize fuzz bench format clean
+.PHONY: all build deps test test-docker demo sanitize fuzz bench format clean
 
 all: build
 
@@ -36,6 +36,11 @@ build: deps $(BUILD)/CMakeCache.txt
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+# Runs through a real Docker engine: a private dockerd, an image built with no registry, slam-run
+# --image and --container against the in-process run (scripts/docker/test.sh).
+test-docker: build
+	scripts/docker/test.sh $(BUILD)
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize:
