@@ -13,12 +13,13 @@ trap 'rm -rf "$tmp"' EXIT
 
 "$bin/slam-convert" kitti --no-images "$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync" > "$tmp/kitti.slam"
 
+# The Velodyne stamps of this drive trail the OXTS ones by ~18 ms: pair each scan with its own frame.
 run() { # NAME ALGORITHM [slam-run args...]
     local name=$1
     shift
     "$bin/slam-run" "$@" < "$tmp/kitti.slam" > "$tmp/$name.slam"
-    "$bin/slam-eval" --json --align se3 < "$tmp/$name.slam" > "$tmp/$name.se3.json"
-    "$bin/slam-eval" --json --align none < "$tmp/$name.slam" > "$tmp/$name.none.json"
+    "$bin/slam-eval" --json --associate nearest --max-dt 0.03 --align se3 < "$tmp/$name.slam" > "$tmp/$name.se3.json"
+    "$bin/slam-eval" --json --associate nearest --max-dt 0.03 --align none < "$tmp/$name.slam" > "$tmp/$name.none.json"
 }
 run kiss kiss
 run gicp_map gicp

@@ -58,7 +58,8 @@ double ate(const nlohmann::json& j) {
     return j["ape"]["trans"]["rmse"].get<double>();
 }
 
-/// Copies `in` to `out`, letting `edit` replace the points of each LiDAR record (by frame id).
+/// Copies `in` to `out`, letting `edit` change the points of each LiDAR record (by frame id) or, by
+/// returning false, leave the record out.
 template <class Edit> void rewrite(const std::string& in, const std::string& out, Edit edit) {
     const int ifd = ::open(in.c_str(), O_RDONLY);
     const int ofd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -74,8 +75,7 @@ template <class Edit> void rewrite(const std::string& in, const std::string& out
             }
             const auto cloud = stream::decode<stream::PointCloud>(*r);
             std::vector<stream::Point> points(cloud.points.begin(), cloud.points.end());
-            edit(r->header.frame_id, points);
-            writer.write(r->meta(), stream::PointCloud{points});
+            if (edit(r->header.frame_id, points)) writer.write(r->meta(), stream::PointCloud{points});
         }
         writer.finish();
     }
@@ -96,14 +96,18 @@ TEST_CASE("kiss meets the issue's ATE targets on the KITTI raw slice") {
     CHECK_FALSE(aligned["failure"]["failed"].get<bool>());
 }
 
-TEST_CASE("the PCL baselines track the KITTI raw slice") {
+TEST_CASE("the PCL baselines track the first 15 scans of the KITTI raw slice") {
+    // 15 scans keep the test short under the sanitizers; the full slice is in make bench-lidar.
+    const std::string first15 = temp_dir() + "/first15.slam";
+    rewrite(kitti_stream(), first15,
+            [](std::uint64_t frame, std::vector<stream::Point>&) { return frame < 15; });
     for (const char* algorithm : {"gicp", "ndt"}) {
         CAPTURE(algorithm);
-        const nlohmann::json aligned = evaluate(run_algorithm(kitti_stream(), algorithm), "se3");
-        MESSAGE(algorithm << " ATE se3 " << ate(aligned) << " m");
-        CHECK(aligned["pairs"].get<int>() == 40);
-        // 45 m of driving: a baseline that tracks at all stays within a metre.
-        CHECK(ate(aligned) <= 1.0);
+        const nlohmann::json aligned = evaluate(run_algorithm(first15, algorithm), "se3");
+        MESSAGE(algorithm << " ATE se3 over 15 scans " << ate(aligned) << " m");
+        CHECK(aligned["pairs"].get<int>() == 15);
+        // About 17 m of driving: a baseline that tracks stays within a few decimetres.
+        CHECK(ate(aligned) <= 0.3);
     }
 }
 
@@ -121,6 +125,7 @@ TEST_CASE("kiss reports damaged scans lost and carries on") {
         if (frame == 20) // a sudden 40 m jump
             for (auto& p : points)
                 p.x += 40;
+        return true;
     });
     const std::string out = run_algorithm(damaged, "kiss");
 

@@ -18,22 +18,28 @@ void VoxelMap::update(const std::vector<Eigen::Vector3d>& world_points, const Ei
 }
 
 std::optional<Eigen::Vector3d> VoxelMap::nearest(const Eigen::Vector3d& q) const {
-    const Voxel c = voxel_of(q, voxel_size_);
+    // The 2 x 2 x 2 voxels nearest q: its own and, on each axis, the neighbour on the side of q's half of
+    // its voxel; every point within voxel_size / 2 of q is in them.
+    const Eigen::Vector3d scaled = q / voxel_size_;
+    const Voxel c = scaled.array().floor().cast<int>();
+    Voxel side;
+    for (int a = 0; a < 3; ++a)
+        side[a] = scaled[a] - c[a] < 0.5 ? -1 : 1;
     double best = std::numeric_limits<double>::infinity();
     std::optional<Eigen::Vector3d> found;
-    for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz) {
-                const auto it = voxels_.find(c + Voxel(dx, dy, dz));
-                if (it == voxels_.end()) continue;
-                for (const Eigen::Vector3d& p : it->second) {
-                    const double d = (p - q).squaredNorm();
-                    if (d < best) {
-                        best = d;
-                        found = p;
-                    }
-                }
+    for (int corner = 0; corner < 8; ++corner) {
+        const Voxel v =
+            c + Voxel(corner & 1 ? side.x() : 0, corner & 2 ? side.y() : 0, corner & 4 ? side.z() : 0);
+        const auto it = voxels_.find(v);
+        if (it == voxels_.end()) continue;
+        for (const Eigen::Vector3d& p : it->second) {
+            const double d = (p - q).squaredNorm();
+            if (d < best) {
+                best = d;
+                found = p;
             }
+        }
+    }
     return found;
 }
 

@@ -15,7 +15,7 @@ class VoxelMap {
 
     /// Adds world points (a full voxel takes no more) and removes voxels out of range of `origin`.
     void update(const std::vector<Eigen::Vector3d>& world_points, const Eigen::Vector3d& origin);
-    /// The nearest map point within the 27 voxels around q, or nothing.
+    /// The nearest map point in the 8 voxels nearest q (all within voxel_size / 2 of it), or nothing.
     std::optional<Eigen::Vector3d> nearest(const Eigen::Vector3d& q) const;
 
     bool empty() const { return voxels_.empty(); }
