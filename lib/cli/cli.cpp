@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fcntl.h>
@@ -89,12 +90,15 @@ stream::Provenance provenance(int argc, char** argv) {
     stream::Provenance p;
     p.tool = g_tool;
     p.version = kVersion;
-    for (int i = 1; i < argc; ++i)
-        p.args.emplace_back(argv[i]);
-    const std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    p.started_utc = buf;
+    for (int i = 1; i < argc; ++i) p.args.emplace_back(argv[i]);
+    // No wall-clock time by default, so that the same input and arguments give the same bytes;
+    // SOURCE_DATE_EPOCH (the reproducible-builds convention) sets one.
+    if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) {
+        const std::time_t t = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
+        char buf[32];
+        std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+        p.started_utc = buf;
+    }
     return p;
 }
 

@@ -47,7 +47,7 @@ int open_output(const std::string& path, bool force);
 /// Prints "<tool>: warning: <message>" on stderr.
 void warn(const std::string& message);
 
-/// The provenance record of this stage: tool, version, arguments, start time.
+/// The provenance record of this stage: tool, version, arguments; a time only from SOURCE_DATE_EPOCH.
 stream::Provenance provenance(int argc, char** argv);
 
 /// A one-line progress indicator on stderr, only when stderr is a terminal; at most 5 updates/s.

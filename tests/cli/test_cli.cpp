@@ -43,5 +43,8 @@ TEST_CASE("provenance names the tool, its version and its arguments") {
     CHECK(p.tool == "slam-test");
     CHECK(p.args == std::vector<std::string>{"-c", "blur.json"});
     CHECK(p.version.find('.') != std::string::npos);
-    CHECK(p.started_utc.size() == 20); // 2026-12-13T04:00:00Z
+    CHECK(p.started_utc.empty()); // reproducible: no wall-clock time
+    ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+    CHECK(cli::provenance(3, argv).started_utc == "2023-11-14T22:13:20Z"); // date -u -d @1700000000
+    ::unsetenv("SOURCE_DATE_EPOCH");
 }
