@@ -178,7 +178,7 @@ TEST_CASE("fuzz camera: horizontal motion blur smooths along x far more than alo
 }
 
 TEST_CASE(
-    "fuzz camera: Gaussian noise has the asked mean and standard deviation; salt and pepper its fraction") {
+    "fuzz camera: Gaussian noise has the asked mean and standard deviation, salt and pepper its fraction") {
     const cv::Mat in = load(real_images()[1].path);
     const cv::Mat out = apply("noise", {{"mean", 3}, {"stddev", 10}}, in, 99);
     double sum = 0, sum2 = 0;
@@ -213,7 +213,7 @@ TEST_CASE(
     CHECK(double(white) / (white + black) == doctest::Approx(0.5).epsilon(0.05));
 }
 
-TEST_CASE("fuzz camera: JPEG artefacts grow as quality falls; occlusion paints square patches") {
+TEST_CASE("fuzz camera: JPEG artefacts grow as quality falls, occlusion paints square patches") {
     const cv::Mat in = load(real_images()[0].path, cv::IMREAD_COLOR);
     const double high = cv::PSNR(in, apply("jpeg", {{"quality", 90}}, in));
     const double low = cv::PSNR(in, apply("jpeg", {{"quality", 5}}, in));

@@ -71,7 +71,7 @@ TEST_CASE("fuzz depth: range limits and quantisation, checked pixel by pixel") {
     CHECK(wrong == 0);
 }
 
-TEST_CASE("fuzz depth: range-dependent noise has sigma0 + sigma2 z^2; random holes take their fraction") {
+TEST_CASE("fuzz depth: range-dependent noise has sigma0 + sigma2 z^2, random holes take their fraction") {
     const cv::Mat in = tum_depth_metres();
     const double s0 = 0.002, s2 = 0.004;
     const cv::Mat noisy = apply("depth_noise", {{"sigma0", s0}, {"sigma2", s2}}, in, 5);

@@ -52,7 +52,7 @@ TEST_CASE("fuzz lidar: dropout 0.3 keeps 70% of a real scan's points, the kept o
 }
 
 TEST_CASE(
-    "fuzz lidar: range limit keeps exactly the points within it; range noise moves points along their ray") {
+    "fuzz lidar: range limit keeps exactly the points within it, range noise moves points along their ray") {
     const auto scan = kitti_scan(5);
     std::size_t expected = 0;
     for (const auto& p : scan)
@@ -100,7 +100,7 @@ TEST_CASE("fuzz lidar: fog keeps each return with probability exp(-2 alpha r), a
     CHECK(near > near_before + (scan.size() - foggy.size()) / 2); // lost returns came back as near clutter
 }
 
-TEST_CASE("fuzz lidar: ring dropout removes whole rings; intensity noise has its standard deviation") {
+TEST_CASE("fuzz lidar: ring dropout removes whole rings, intensity noise has its standard deviation") {
     auto scan = kitti_scan(0);
     for (std::size_t i = 0; i < scan.size(); ++i)
         scan[i].ring = static_cast<std::uint16_t>(i % 64);
