@@ -1,5 +1,6 @@
 // kiss: KISS-ICP LiDAR odometry (odometry.hpp), one LiDAR in, T_world_body per scan out.
 #include "algorithms/kiss/odometry.hpp"
+#include "cli/cli.hpp"
 #include "run/registry.hpp"
 
 namespace slamfuse::algorithms {
@@ -21,7 +22,7 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
             config.min_range = p.number("min_range");
             config.deskew = p.flag("deskew");
             if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
-                throw std::invalid_argument("kiss: need 0 <= min_range < max_range and max_range > 1");
+                throw cli::UsageError("kiss: need 0 <= min_range < max_range and max_range > 1");
             const std::string correction = p.text("vertical_correction");
             if (correction != "auto") p.number("vertical_correction");
             return lidar::make_lidar_algorithm(

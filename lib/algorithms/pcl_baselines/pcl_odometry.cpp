@@ -7,6 +7,7 @@
 #include "algorithms/kiss/motion_model.hpp"
 #include "algorithms/kiss/preprocess.hpp"
 #include "algorithms/kiss/voxel_map.hpp"
+#include "cli/cli.hpp"
 #include "run/registry.hpp"
 
 #include <pcl/point_cloud.h>
@@ -118,10 +119,10 @@ std::unique_ptr<run::Algorithm> make_baseline(const std::string& method, const r
     config.min_range = p.number("min_range");
     const std::string target = p.text("target");
     if (target != "map" && target != "frame")
-        throw std::invalid_argument(method + ": target must be map or frame, got " + target);
+        throw cli::UsageError(method + ": target must be map or frame, got " + target);
     config.to_map = target == "map";
     if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
-        throw std::invalid_argument(method + ": need 0 <= min_range < max_range and max_range > 1");
+        throw cli::UsageError(method + ": need 0 <= min_range < max_range and max_range > 1");
     const std::string correction = p.text("vertical_correction");
     if (correction != "auto") p.number("vertical_correction");
     return lidar::make_lidar_algorithm(
