@@ -239,7 +239,8 @@ std::string scatter_body(const Diagnosis& d, const std::string& data, const std:
     std::ostringstream s;
     s << "set multiplot layout " << rows << "," << cols << " title "
       << q(d.primary_error + " against each input metric (rho: Spearman at lag 0)") << "\n";
-    s << "set grid\nset ylabel " << q(d.primary_error + " (m)") << "\n";
+    s << "set grid\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.02\nset ylabel "
+      << q(d.primary_error + " (m)") << "\n";
     for (std::size_t i : chosen) {
         double rho = kNaN;
         for (const MetricCorrelation& c : d.correlations)
