@@ -206,3 +206,26 @@ TEST_CASE("diagnose end to end: stream-fixture | slam-fuzz darkening frames 10-1
     }
     CHECK(fs::exists(dir + "/diag/report.html"));
 }
+
+TEST_CASE("diagnose end to end: a LiDAR stream gets top views of its scans around each failure point") {
+    const std::string dir = temp_dir();
+    // Every frame of the oracle takes more than 10 ns: frames of interest from --time; the sample scans are
+    // 500 points on a circle of radius 10 m.
+    const Run r = sh(bin("stream-fixture") + " make --frames 30 --points 500 | " + bin("slam-run") +
+                     " gt | " + bin("slam-eval") + " --align origin --emit-stream - 2>/dev/null | " +
+                     bin("slam-diagnose") + " -o " + dir + "/diag --time 0.00000001 --window 2");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto j = json_of(dir + "/diag/diagnosis.json");
+    REQUIRE(!j["windows"].empty());
+    int scans = 0;
+    for (const auto& t : j["windows"][0]["thumbnails"]) {
+        const std::string path = t["path"];
+        if (path.rfind("thumbs/scan_", 0) != 0) continue;
+        const cv::Mat png = cv::imread(dir + "/diag/" + path);
+        REQUIRE(!png.empty());
+        CHECK(png.cols == 360);
+        ++scans;
+    }
+    CHECK(scans >= 3);
+}
