@@ -41,10 +41,10 @@ std::string both_terminals(const std::string& dir, const std::string& name, int 
                            const std::string& body) {
     std::ostringstream s;
     s << "set datafile missing 'NaN'\nset termoption noenhanced\n";
-    s << "set terminal pngcairo size " << width << "," << height << " font 'DejaVu Sans,10'\n";
+    s << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'DejaVu Sans,10'\n";
     s << "set output " << q(dir + "/" + name + ".png") << "\n" << body << "\nunset output\n";
     s << "reset session\nset datafile missing 'NaN'\nset termoption noenhanced\n";
-    s << "set terminal svg size " << width << "," << height
+    s << "set terminal svg noenhanced size " << width << "," << height
       << " font 'DejaVu Sans,10' background '#ffffff'\n";
     s << "set output " << q(dir + "/" + name + ".svg") << "\n" << body << "\nunset output\n";
     return s.str();
@@ -321,7 +321,7 @@ std::vector<Plot> write_plots(const std::string& dir, const RunData& run, const 
 
 std::string scan_plot_script(const std::string& png, const std::string& data, const std::string& title) {
     std::ostringstream s;
-    s << "set terminal pngcairo size 360,360 font 'DejaVu Sans,8'\nset output " << q(png) << "\n";
+    s << "set terminal pngcairo noenhanced size 360,360 font 'DejaVu Sans,8'\nset output " << q(png) << "\n";
     s << "set termoption noenhanced\nset title " << q(title) << "\nset size ratio -1\nset grid\n"
       << "set xlabel 'x (m)'\nset ylabel 'y (m)'\n";
     s << "plot " << q(data)
