@@ -1,4 +1,5 @@
 #include "eval/associate.hpp"
+#include <unordered_map>
 
 #include <algorithm>
 #include <cmath>
@@ -20,14 +21,18 @@ std::string to_string(Association a) {
         return "interpolate";
     case Association::Index:
         return "index";
+    case Association::Frame:
+        return "frame";
     }
     return "?";
 }
 
 Association association_from_string(const std::string& name) {
-    for (auto a : {Association::Nearest, Association::Greedy, Association::Interpolate, Association::Index})
+    for (auto a : {Association::Nearest, Association::Greedy, Association::Interpolate, Association::Index,
+                   Association::Frame})
         if (to_string(a) == name) return a;
-    throw std::invalid_argument("unknown association '" + name + "' (nearest, greedy, interpolate, index)");
+    throw std::invalid_argument("unknown association '" + name +
+                                "' (nearest, greedy, interpolate, index, frame)");
 }
 
 Pose3 interpolate(const Pose3& a, const Pose3& b, double f) {
@@ -120,6 +125,8 @@ Matched by_interpolation(const Trajectory& gt, const Trajectory& est, std::int64
 
 Matched associate(const Trajectory& gt, const Trajectory& est, const AssociateOptions& options) {
     Association method = options.method;
+    if (method == Association::Frame)
+        throw std::invalid_argument("association by frame id needs stream mode (see ground_truth_of_frames)");
     if (!gt.has_stamps() && !est.has_stamps()) method = Association::Index;
     if (method == Association::Index) {
         if (gt.size() != est.size())
@@ -147,6 +154,31 @@ Matched associate(const Trajectory& gt, const Trajectory& est, const AssociateOp
     default:
         return by_nearest(gt, est, max_dt);
     }
+}
+
+Trajectory ground_truth_of_frames(const Trajectory& gt, const std::vector<std::uint64_t>& gt_frames,
+                                  const Trajectory& est, const std::vector<std::uint64_t>& est_frames,
+                                  std::size_t& unmatched) {
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> by_frame;
+    for (std::size_t g = 0; g < gt.size(); ++g)
+        by_frame[gt_frames[g]].push_back(g);
+    Trajectory out;
+    out.source = gt.source;
+    unmatched = 0;
+    for (std::size_t e = 0; e < est.size(); ++e) {
+        const auto it = by_frame.find(est_frames[e]);
+        if (it == by_frame.end()) {
+            ++unmatched;
+            continue;
+        }
+        const std::int64_t t = est.stamps_ns[e];
+        const std::size_t best = *std::min_element(it->second.begin(), it->second.end(), [&](auto a, auto b) {
+            return std::llabs(gt.stamps_ns[a] - t) < std::llabs(gt.stamps_ns[b] - t);
+        });
+        out.stamps_ns.push_back(t);
+        out.poses.push_back(gt.poses[best]);
+    }
+    return out;
 }
 
 } // namespace slamfuse::eval

@@ -2,7 +2,9 @@
 // Pairing estimated poses with ground-truth poses by time (or by index when there is no time).
 #include "geometry/trajectory.hpp"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace slamfuse::eval {
 
@@ -13,6 +15,8 @@ enum class Association {
     Interpolate, // ground truth interpolated at each estimate stamp (linear position, slerp rotation),
                  // when both bracketing ground-truth stamps are within max_dt of it (or one equals it)
     Index,       // pose i with pose i (trajectories without stamps; both the same length)
+    Frame,       // stream mode: each estimate with the ground truth of its own frame id (the one nearest in
+                 // time when the frame has several): the converter already decided what belongs together
 };
 std::string to_string(Association a);
 Association association_from_string(const std::string& name); // throws std::invalid_argument
@@ -35,6 +39,15 @@ struct Matched {
 /// Index). Chooses Index automatically when neither has stamps.
 Matched associate(const geometry::Trajectory& gt, const geometry::Trajectory& est,
                   const AssociateOptions& options);
+
+/// For Association::Frame: the ground truth re-stamped at each estimate's stamp, taken from the estimate's
+/// own frame (the frame's ground-truth pose nearest in time); exact-time pairing then matches them.
+/// `unmatched` counts estimates whose frame has no ground truth.
+geometry::Trajectory ground_truth_of_frames(const geometry::Trajectory& gt,
+                                            const std::vector<std::uint64_t>& gt_frames,
+                                            const geometry::Trajectory& est,
+                                            const std::vector<std::uint64_t>& est_frames,
+                                            std::size_t& unmatched);
 
 /// Pose at `t` between a (at ta) and b (at tb): position lerp, rotation slerp.
 geometry::Pose3 interpolate(const geometry::Pose3& a, const geometry::Pose3& b, double fraction);

@@ -161,7 +161,18 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
         // A run too short to evaluate (a crash after two frames) still gets its failure detected and its
         // stream forwarded complete: the trajectory metrics are skipped with a warning.
         try {
-            summary.trajectory = evaluate_trajectory(c.gt, est, config.trajectory);
+            TrajectoryConfig by_time = config.trajectory;
+            geometry::Trajectory gt = c.gt;
+            if (by_time.associate.method == Association::Frame) {
+                std::size_t unmatched = 0;
+                gt = ground_truth_of_frames(c.gt, c.gt_frames, est, est_frames, unmatched);
+                by_time.associate = {Association::Nearest, 0.0};
+                if (unmatched > 0)
+                    summary.warnings.push_back(
+                        std::to_string(unmatched) +
+                        " estimates are of frames without ground truth: not evaluated");
+            }
+            summary.trajectory = evaluate_trajectory(gt, est, by_time);
             summary.frames = frame_rows(*summary.trajectory, est, est_frames);
             for (auto& w : summary.trajectory->warnings)
                 summary.warnings.push_back(w);

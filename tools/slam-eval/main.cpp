@@ -16,7 +16,7 @@ namespace {
 
 struct Options {
     std::string gt, est, gt_format = "auto", est_format = "auto", gt_times, est_times;
-    std::string associate = "nearest", align = "se3", rpe_unit = "f";
+    std::string associate = "auto", align = "se3", rpe_unit = "f";
     double max_dt = 0.01, rpe_delta = 1;
     long align_first = -1;
     bool all_pairs = false, kitti = false, json = false, check = false, no_inputs = false,
@@ -49,7 +49,12 @@ geometry::Trajectory read(const std::string& path, const std::string& format, co
 eval::StreamEvalConfig config_of(const Options& o) {
     eval::StreamEvalConfig c;
     try {
-        c.trajectory.associate = {eval::association_from_string(o.associate), o.max_dt};
+        // auto: by frame id in stream mode (what the converter grouped), nearest stamp (evo) in file mode.
+        const bool file = !o.gt.empty() || !o.est.empty();
+        const std::string method = o.associate != "auto" ? o.associate : file ? "nearest" : "frame";
+        if (file && method == "frame")
+            throw cli::UsageError("--associate frame needs stream mode (no --gt/--est)");
+        c.trajectory.associate = {eval::association_from_string(method), o.max_dt};
         c.trajectory.align = {eval::alignment_from_string(o.align), o.align_first};
         c.trajectory.rpe.delta = o.rpe_delta;
         c.trajectory.rpe.unit = eval::delta_unit_from_string(o.rpe_unit);
@@ -128,7 +133,8 @@ int main(int argc, char** argv) {
         app.add_option("--max-dt", o.max_dt, "largest time difference of an associated pair, seconds")
             ->capture_default_str();
         app.add_option("--associate", o.associate,
-                       "nearest (evo), greedy (TUM associate.py), interpolate, index")
+                       "auto (frame in stream mode, nearest in file mode), frame (same frame id), nearest "
+                       "(evo), greedy (TUM associate.py), interpolate, index")
             ->capture_default_str();
         app.add_option("--align", o.align, "se3, sim3, scale, origin, none")->capture_default_str();
         app.add_option("--align-first", o.align_first, "estimate the alignment from the first N pairs only");
