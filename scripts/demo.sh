@@ -8,20 +8,20 @@ out=$build/demo
 mkdir -p "$out"
 step() { printf '\n== %s\n' "$*" >&2; }
 
-# The algorithm: a real LiDAR odometry when it is built in, else the ground-truth oracle.
+# The algorithm: PCL's NDT LiDAR odometry (built in), else the ground-truth oracle. (kiss is the faster
+# one on KITTI, but does not yet track the synthetic scenes: see docs/algorithms-lidar.md.)
 algo=gt
-if "$bin/slam-run" --list 2>/dev/null | grep -qE '^kiss\b'; then algo=kiss; fi
-sensors=lidar
-[ "$algo" = gt ] && sensors=rgbd
+sensors=rgbd
+if "$bin/slam-run" --list 2>/dev/null | grep -qE '^ndt\b'; then algo=ndt; sensors=lidar; fi
 
-step "slam-convert synthetic: 300 frames of a figure-eight drive ($sensors), exact ground truth"
-"$bin/slam-convert" synthetic --sensors "$sensors" --frames 300 --trajectory figure8 --seed 1 -o "$out/synthetic.slf"
+step "slam-convert synthetic: 200 frames of a figure-eight drive ($sensors), exact ground truth"
+"$bin/slam-convert" synthetic --sensors "$sensors" --frames 200 --trajectory figure-eight --seed 1 -o "$out/synthetic.slf"
 "$bin/slam-convert" info < "$out/synthetic.slf"
 
 step "slam-fuzz -c examples/demo-fuzz.json | slam-run $algo | slam-eval (perturbed frames 120-180)"
 "$bin/slam-fuzz" -c examples/demo-fuzz.json < "$out/synthetic.slf" \
   | "$bin/slam-run" "$algo" \
-  | "$bin/slam-eval" --per-frame "$out/per-frame.csv" --emit-stream "$out/enriched.slf" --fail-ape 1.0
+  | "$bin/slam-eval" --per-frame "$out/per-frame.csv" --emit-stream "$out/enriched.slf" --fail-rpe 0.3
 
 step "slam-diagnose: failure windows, correlations, plots, report"
 "$bin/slam-diagnose" -o "$out/diagnosis" < "$out/enriched.slf"
