@@ -26,8 +26,6 @@ RunData load_stream(stream::Reader& reader, const LoadConfig& config);
 /// Throws std::runtime_error naming the file and line on a malformed file.
 RunData load_csv(const std::string& path);
 
-/// "kind(param=value ...)", the form slam-eval writes.
-std::string describe_perturbation(const stream::Perturbation& p);
 /// The kinds named in a ";"-joined description: "blur(k=3);noise(std=2)" -> {"blur", "noise"}.
 std::vector<std::string> perturbation_kinds(const std::string& description);
 

@@ -12,18 +12,6 @@ namespace slamfuse::diagnose {
 
 using stream::RecordType;
 
-std::string describe_perturbation(const stream::Perturbation& p) {
-    std::string s = p.kind + "(";
-    bool first = true;
-    for (const auto& [k, v] : p.params) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%s%s=%g", first ? "" : " ", k.c_str(), v);
-        s += buf;
-        first = false;
-    }
-    return s + ")";
-}
-
 std::vector<std::string> perturbation_kinds(const std::string& description) {
     std::vector<std::string> kinds;
     std::size_t start = 0;
@@ -130,7 +118,7 @@ void take(RunData& run, Pending& p, const stream::Reader& reader, const stream::
     case RecordType::Perturbation: {
         const auto pert = stream::decode<stream::Perturbation>(r);
         FrameData& f = frame_of(p, r);
-        f.perturbation += (f.perturbation.empty() ? "" : ";") + describe_perturbation(pert);
+        f.perturbation += (f.perturbation.empty() ? "" : ";") + stream::to_string(pert);
         f.metrics["perturbed_" + pert.kind] = 1;
         p.perturbed_kinds.insert(pert.kind);
         break;

@@ -48,18 +48,6 @@ void add_input(Collected& c, std::uint64_t frame, const std::string& name, doubl
     c.input_values[name].push_back(v);
 }
 
-std::string describe(const stream::Perturbation& p) {
-    std::string s = p.kind + "(";
-    bool first = true;
-    for (const auto& [k, v] : p.params) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%s%s=%g", first ? "" : " ", k.c_str(), v);
-        s += buf;
-        first = false;
-    }
-    return s + ")";
-}
-
 void collect(Collected& c, const stream::Reader& reader, const stream::Record& r,
              const StreamEvalConfig& config) {
     using stream::RecordType;
@@ -92,7 +80,7 @@ void collect(Collected& c, const stream::Reader& reader, const stream::Record& r
     }
     case RecordType::Perturbation: {
         std::string& s = c.frames[frame].perturbation;
-        s += (s.empty() ? "" : ";") + describe(stream::decode<stream::Perturbation>(r));
+        s += (s.empty() ? "" : ";") + stream::to_string(stream::decode<stream::Perturbation>(r));
         break;
     }
     case RecordType::Image: {

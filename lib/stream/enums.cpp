@@ -1,5 +1,6 @@
 #include "stream/records.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace slamfuse::stream {
@@ -63,6 +64,18 @@ std::string to_string(EventKind kind) {
 }
 EventKind event_kind_from_string(const std::string& name) {
     return parse_enum(name, kEventKinds, "event kind");
+}
+
+std::string to_string(const Perturbation& p) {
+    std::string s = p.kind + "(";
+    bool first = true;
+    for (const auto& [name, value] : p.params) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s%s=%g", first ? "" : " ", name.c_str(), value);
+        s += buf;
+        first = false;
+    }
+    return s + ")";
 }
 
 std::uint32_t bytes_per_pixel(PixelFormat format) {

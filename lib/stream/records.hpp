@@ -92,6 +92,9 @@ struct Perturbation {
     bool operator==(const Perturbation&) const = default;
 };
 
+/// "blur(k=5)", "noise(mean=0 stddev=12)": parameters in name order, %g.
+std::string to_string(const Perturbation& perturbation);
+
 enum class EventKind {
     Initialised,
     TrackingLost,
