@@ -42,9 +42,10 @@ test: build
 test-docker: build
 	scripts/docker/test.sh $(BUILD)
 
-# The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer (optimised, -O2 -g:
+# at -O0 the LiDAR tests alone take over ten minutes).
 sanitize:
-	$(MAKE) test BUILD=build-sanitize CMAKE_ARGS="-DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug $(CMAKE_ARGS)"
+	$(MAKE) test BUILD=build-sanitize CMAKE_ARGS="-DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_ARGS)"
 
 # libFuzzer on the stream reader for FUZZ_SECONDS (corpus kept in build-fuzz/corpus).
 FUZZ_SECONDS ?= 60
