@@ -43,9 +43,10 @@ test-docker: build
 	scripts/docker/test.sh $(BUILD)
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer (optimised, -O2 -g:
-# at -O0 the LiDAR tests alone take over ten minutes).
+# at -O0 the LiDAR tests alone take over ten minutes; warnings are the plain build's job, since GCC warns
+# spuriously under sanitizers).
 sanitize:
-	$(MAKE) test BUILD=build-sanitize CMAKE_ARGS="-DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_ARGS)"
+	$(MAKE) test BUILD=build-sanitize CMAKE_ARGS="$(CMAKE_ARGS) -DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLAMFUSE_WERROR=OFF"
 
 # libFuzzer on the stream reader for FUZZ_SECONDS (corpus kept in build-fuzz/corpus).
 FUZZ_SECONDS ?= 60
