@@ -62,37 +62,14 @@ ConvertReport convert_euroc(const EurocOptions& o, ConvertContext& out) {
     FileList right;
     if (stereo) {
         right = read_file_list(join(cam1, "data.csv"), join(cam1, "data"), true);
-        if (right.stamps.size() != left.stamps.size())
-            throw DatasetError(join(cam1, "data.csv") + ": " + std::to_string(right.stamps.size()) +
-                               " images, cam0 has " + std::to_string(left.stamps.size()));
-        for (std::size_t i = 0; i < left.stamps.size(); ++i)
-            if (right.stamps[i] != left.stamps[i])
-                throw DatasetError(join(cam1, "data.csv") + ": image " + std::to_string(i + 1) + " at " +
-                                   std::to_string(right.stamps[i]) + " ns, cam0's at " +
-                                   std::to_string(left.stamps[i]));
+        require_same_stamps(left, "cam0", right, join(cam1, "data.csv"));
     }
     if (left.stamps.empty()) throw DatasetError(join(cam0, "data.csv") + ": no images listed");
 
     std::vector<stream::ImuSample> imu;
     std::vector<std::int64_t> imu_stamps;
     if (const std::string p = join(imu0, "data.csv"); is_file(p)) {
-        for (const Line& l : read_lines(p)) {
-            const auto f = split_fields(l.text);
-            if (f.size() != 7)
-                throw DatasetError(at(p, l.number) + ": expected 7 columns (timestamp, w xyz, a xyz)");
-            const auto v = parse_numbers(l, p);
-            stream::ImuSample s{};
-            try {
-                s.stamp_ns = parse_int_ns(f[0]);
-            } catch (const std::invalid_argument& e) {
-                throw DatasetError(at(p, l.number) + ": " + e.what());
-            }
-            s.gyro = {v[1], v[2], v[3]};
-            s.accel = {v[4], v[5], v[6]};
-            imu.push_back(s);
-            imu_stamps.push_back(s.stamp_ns);
-        }
-        require_increasing(imu_stamps, p);
+        imu = read_imu_file(p, {7, 0, 1, parse_int_ns, "7 columns (timestamp, w xyz, a xyz)"}, imu_stamps);
     } else {
         report.warnings.push_back(p + ": missing; no IMU");
     }

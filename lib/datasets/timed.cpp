@@ -25,6 +25,42 @@ FileList read_file_list(const std::string& path, const std::string& base, bool n
     return list;
 }
 
+void require_same_stamps(const FileList& left, const std::string& left_name, const FileList& right,
+                         const std::string& right_name) {
+    if (right.stamps.size() != left.stamps.size())
+        throw DatasetError(right_name + ": " + std::to_string(right.stamps.size()) + " images, " + left_name +
+                           " has " + std::to_string(left.stamps.size()));
+    for (std::size_t i = 0; i < left.stamps.size(); ++i)
+        if (right.stamps[i] != left.stamps[i])
+            throw DatasetError(right_name + ": image " + std::to_string(i + 1) + " at " +
+                               std::to_string(right.stamps[i]) + " ns, " + left_name + "'s at " +
+                               std::to_string(left.stamps[i]));
+}
+
+std::vector<stream::ImuSample> read_imu_file(const std::string& path, const ImuColumns& layout,
+                                             std::vector<std::int64_t>& stamps) {
+    std::vector<stream::ImuSample> imu;
+    for (const Line& l : read_lines(path)) {
+        const auto f = split_fields(l.text);
+        if (f.size() != layout.columns)
+            throw DatasetError(at(path, l.number) + ": expected " + layout.expected);
+        const auto v = parse_numbers(l, path);
+        stream::ImuSample s{};
+        try {
+            s.stamp_ns = layout.parse_stamp(f[layout.stamp]);
+        } catch (const std::invalid_argument& e) {
+            throw DatasetError(at(path, l.number) + ": " + e.what());
+        }
+        const std::size_t g = layout.first_gyro;
+        s.gyro = {v[g], v[g + 1], v[g + 2]};
+        s.accel = {v[g + 3], v[g + 4], v[g + 5]};
+        imu.push_back(s);
+        stamps.push_back(s.stamp_ns);
+    }
+    require_increasing(stamps, path);
+    return imu;
+}
+
 geometry::Trajectory read_ground_truth(const std::string& path) {
     require_file(path, "ground-truth file");
     try {

@@ -19,6 +19,22 @@ struct FileList {
 /// Checks two fields per line, stamps strictly increasing, and that each file exists.
 FileList read_file_list(const std::string& path, const std::string& base, bool ns);
 
+/// Checks that `right` lists as many images as `left`, at the same stamps (the names say which file is
+/// which).
+void require_same_stamps(const FileList& left, const std::string& left_name, const FileList& right,
+                         const std::string& right_name);
+
+/// The columns of an IMU text file: `columns` fields a line, the stamp in field `stamp` (read by
+/// `parse_stamp`), gyro (rad/s) then accelerometer (m/s^2) in the six fields from `first_gyro`.
+struct ImuColumns {
+    std::size_t columns, stamp, first_gyro;
+    std::int64_t (*parse_stamp)(const std::string&);
+    const char* expected; // what a line should hold, for the error
+};
+/// Reads every sample of an IMU file and checks the stamps increase; `stamps` gets them too.
+std::vector<stream::ImuSample> read_imu_file(const std::string& path, const ImuColumns& layout,
+                                             std::vector<std::int64_t>& stamps);
+
 /// A trajectory file through lib/geometry, its errors as DatasetError.
 geometry::Trajectory read_ground_truth(const std::string& path);
 

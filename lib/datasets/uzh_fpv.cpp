@@ -93,34 +93,12 @@ ConvertReport convert_uzh_fpv(const UzhFpvOptions& o, ConvertContext& out) {
     FileList right;
     if (stereo) {
         right = read_image_list(join(o.path, "right_images.txt"), o.path);
-        if (right.stamps.size() != left.stamps.size())
-            throw DatasetError(join(o.path, "right_images.txt") + ": " + std::to_string(right.stamps.size()) +
-                               " images, left_images.txt has " + std::to_string(left.stamps.size()));
-        for (std::size_t i = 0; i < left.stamps.size(); ++i)
-            if (right.stamps[i] != left.stamps[i])
-                throw DatasetError(join(o.path, "right_images.txt") + ": image " + std::to_string(i + 1) +
-                                   " is not at the time of the left one");
+        require_same_stamps(left, "left_images.txt", right, join(o.path, "right_images.txt"));
     }
     std::vector<stream::ImuSample> imu;
     std::vector<std::int64_t> imu_stamps;
     if (const std::string p = join(o.path, "imu.txt"); is_file(p)) {
-        for (const Line& l : read_lines(p)) {
-            const auto f = split_fields(l.text);
-            if (f.size() != 8)
-                throw DatasetError(at(p, l.number) + ": expected 'id timestamp wx wy wz ax ay az'");
-            const auto v = parse_numbers(l, p);
-            stream::ImuSample s{};
-            try {
-                s.stamp_ns = parse_seconds_ns(f[1]);
-            } catch (const std::invalid_argument& e) {
-                throw DatasetError(at(p, l.number) + ": " + e.what());
-            }
-            s.gyro = {v[2], v[3], v[4]};
-            s.accel = {v[5], v[6], v[7]};
-            imu.push_back(s);
-            imu_stamps.push_back(s.stamp_ns);
-        }
-        require_increasing(imu_stamps, p);
+        imu = read_imu_file(p, {8, 1, 2, parse_seconds_ns, "'id timestamp wx wy wz ax ay az'"}, imu_stamps);
     } else {
         report.warnings.push_back(p + ": missing; no IMU");
     }
