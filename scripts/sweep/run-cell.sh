@@ -6,6 +6,7 @@
 # until the cell ends, then deletes it). Writes eval.json, fuzz.err, run.err, eval.err and, last, `done`
 # (key=value lines: exit codes, wall time, host): a failing pipeline is a result, never an error of this
 # script. The tools and their flags come from the environment that scripts/sweep.mk exports.
+# A cell that another sweep on the same OUT is running (it holds CELL_DIR/.lock) is refused: exit 75.
 set -u
 cell=$1 data=$2
 : "${SWEEP_FUZZ:?}" "${SWEEP_RUN:?}" "${SWEEP_EVAL:?}"
@@ -18,6 +19,16 @@ read -r -a in_flag <<<"${SWEEP_INPUT_FLAG:--i}"
 read -r -a out_flag <<<"${SWEEP_OUTPUT_FLAG:--o}"
 
 id=$(basename "$cell")
+exec 9>"$cell/.lock"
+flock -n -E 75 9
+case $? in
+0) ;;
+75)
+    echo "sweep: error: cell $id is being run by another sweep on $(dirname "$(dirname "$cell")") ($cell/.lock)" >&2
+    exit 75
+    ;;
+*) echo "sweep: warning: cannot lock $cell/.lock (file system without locks?); running unlocked" >&2 ;;
+esac
 algo='' stage=''
 . "$cell/cell.env" # algo=..., stage=... (written by expand.py)
 mapfile -t args <"$cell/args"
