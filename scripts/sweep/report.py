@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""report.py OUT: plots of error against perturbation value (one per dataset, one line per algorithm;
-partial failures as orange triangles, total failures as red crosses, drawn at the top when the failed runs
-left no error to plot) as OUT/plots/DATASET.png and .svg via gnuplot, and OUT/report.html with the plots,
+"""report.py OUT: plots of error against perturbation value (one per dataset, one line per algorithm with
+its repeats' standard deviation as error bars; partial failures as open triangles, total failures as
+crosses, both in the algorithm's colour and drawn at the top when the failed runs left no error to plot; the
+key under the plot) as OUT/plots/DATASET.png and .svg via gnuplot, and OUT/report.html with the plots,
 the breakpoint table and the summary table. Reads OUT/summary.csv and OUT/breakpoints.csv (aggregate.py)."""
 import csv
 import html
@@ -10,8 +11,9 @@ import os
 import subprocess
 import sys
 
-MARK = {"none": ("7", "#1f77b4", "no failure"), "partial": ("9", "#ff7f0e", "partial failure"),
-        "total": ("2", "#d62728", "total failure")}
+# gnuplot point types and key labels of the failure classes; one colour per algorithm (colour-blind safe)
+MARK = {"partial": ("8", "partial failure (some repeats fail)"), "total": ("2", "total failure (all repeats fail)")}
+COLOURS = ["#0072b2", "#e69f00", "#009e73", "#cc79a7", "#56b4e9", "#d55e00", "#f0e442", "#000000"]
 
 
 def read_csv(path):
@@ -31,42 +33,54 @@ def plot(out, dataset, rows, spec):
     base = os.path.join(out, "plots", dataset)
     os.makedirs(os.path.dirname(base), exist_ok=True)
     algos = list(dict.fromkeys(r["algorithm"] for r in rows))
-    errors = [num(r["ate_rmse_mean"]) for r in rows if num(r["ate_rmse_mean"]) is not None]
+    errors = [num(r["ate_rmse_mean"]) + (num(r["ate_rmse_std"]) or 0) for r in rows
+              if num(r["ate_rmse_mean"]) is not None]  # the error bars' tops
     top = max(errors) * 1.1 if errors and max(errors) > 0 else 1.0
     data, series = [], []
-    for a in algos:
+    classes_seen = set()
+    for i, a in enumerate(algos):
+        colour = COLOURS[i % len(COLOURS)]
+        name = a.replace("'", "")
         mine = sorted((r for r in rows if r["algorithm"] == a), key=lambda r: float(r["value"]))
         if any(num(r["ate_rmse_mean"]) is not None for r in mine):
             data.append("\n".join("%s %s %s" % (r["value"], r["ate_rmse_mean"] or "NaN", r["ate_rmse_std"] or "0")
                                   for r in mine))
-            series.append(("'-' using 1:2 with linespoints lw 2 title '%s'" % a.replace("'", ""), None))
+            series.append("'-' using 1:2:3 with yerrorlines lw 2 pt 7 ps 0.6 lc rgb '%s' title '%s'" % (colour, name))
         for cls in ("partial", "total"):
             pts = [r for r in mine if r["failure"] == cls]
             if pts:
                 data.append("\n".join("%s %s" % (r["value"], r["ate_rmse_mean"] or "%g" % top) for r in pts))
-                pt, colour, label = MARK[cls]
-                series.append(("'-' using 1:2 with points pt %s ps 2 lc rgb '%s' title '%s %s'"
-                               % (pt, colour, a.replace("'", ""), label), None))
+                series.append("'-' using 1:2 with points pt %s ps 2 lw 2 lc rgb '%s' notitle" % (MARK[cls][0], colour))
+                classes_seen.add(cls)
+    # the failure classes' key entries, once each, in black: the colour says the algorithm
+    series += ["NaN with points pt %s ps 2 lw 2 lc rgb 'black' title '%s'" % (MARK[c][0], MARK[c][1])
+               for c in ("partial", "total") if c in classes_seen]
     if not series:
         return None  # nothing ran to completion: no curve, no failure to mark
     p = spec["perturbation"]
     head = ["set xlabel '%s %s'" % (p["kind"], p["param"]),
             "set ylabel 'ATE RMSE (m), mean of %d repeats'" % spec["repeats"],
-            "set title '%s on %s'" % (spec["name"], dataset), "set key outside right", "set grid",
+            "set title '%s on %s'" % (spec["name"], dataset), "set key below horizontal", "set grid",
             "set yrange [0:%g]" % (top * 1.05), "set offsets graph 0.05, graph 0.05, 0, 0",
             "set datafile missing 'NaN'"]
-    body = "plot " + ", ".join(s for s, _ in series) + "\n" + "".join(d + "\ne\n" for d in data)
-    for term, ext in (("pngcairo noenhanced size 900,500", "png"), ("svg noenhanced size 900,500", "svg")):
+    body = "plot " + ", ".join(series) + "\n" + "".join(d + "\ne\n" for d in data)
+    for term, ext in (("pngcairo noenhanced size 900,560", "png"), ("svg noenhanced size 900,560", "svg")):
         script = "set terminal %s\nset output '%s.%s'\n%s\n%s" % (term, base, ext, "\n".join(head), body)
         subprocess.run(["gnuplot"], input=script, text=True, check=True)
     return base
+
+
+def shown(text):
+    """A table cell: numbers with a fraction to 4 significant digits (the CSV files keep every digit)."""
+    v = num(text)
+    return "%.4g" % v if v is not None and not str(text).lstrip("-").isdigit() else str(text)
 
 
 def table(rows, columns, classes=None):
     out = ["<table><tr>" + "".join("<th>%s</th>" % html.escape(c) for c in columns) + "</tr>"]
     for r in rows:
         cls = ' class="%s"' % r[classes] if classes and r.get(classes) else ""
-        out.append("<tr%s>" % cls + "".join("<td>%s</td>" % html.escape(str(r[c])) for c in columns) + "</tr>")
+        out.append("<tr%s>" % cls + "".join("<td>%s</td>" % html.escape(shown(r[c])) for c in columns) + "</tr>")
     return "\n".join(out + ["</table>"])
 
 
@@ -93,7 +107,7 @@ def main(argv):
     crit = ", ".join("%s > %s" % (k, v) for k, v in spec["failure"].items()) or "tool failures only"
     page = ["<!doctype html><html><head><meta charset='utf-8'><title>sweep %s</title>" % html.escape(spec["name"]),
             "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;margin:1em 0}"
-            "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}.partial{background:#ffe0b0}"
+            "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right;white-space:nowrap}.partial{background:#ffe0b0}"
             ".total,.failed{background:#f8c0c0}.missing{background:#ddd}</style></head><body>",
             "<h1>Sweep %s</h1>" % html.escape(spec["name"]),
             "<p>%s: %s of %s over %s; %d repeats per value (seed %d + repeat number), perturbed at the %s of slam-run "
