@@ -2,6 +2,7 @@
 
 #include "bag/bag.hpp"
 #include "bag/stream.hpp"
+#include "bag/transforms.hpp"
 #include "geometry/se3.hpp"
 
 #include <algorithm>
@@ -25,7 +26,7 @@ bool parse_bag_spec(const std::string& spec, BagSpec& out) {
     return true;
 }
 
-geometry::Trajectory read_bag_trajectory(const BagSpec& spec) {
+geometry::Trajectory read_bag_trajectory(const BagSpec& spec, std::string* child_frame) {
     const Bag bag(spec.file);
     const TopicInfo info = bag.topic(spec.topic);
     std::vector<PoseSample> poses = bag.poses(spec.topic);
@@ -62,6 +63,7 @@ geometry::Trajectory read_bag_trajectory(const BagSpec& spec) {
         t.poses.push_back(geometry::from_stream(to_stream(p)));
     }
     if (t.empty()) throw BagError(where + " has no poses");
+    if (child_frame) *child_frame = frame_name(poses.front().child);
     return t;
 }
 

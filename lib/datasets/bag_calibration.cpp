@@ -83,7 +83,8 @@ BagCalibration read_bag_calibration(const bag::Bag& b, const BagCalibrationOptio
         if (!topic->empty()) sensors.push_back({*topic, *T, b.frame_id(*topic, 0)});
 
     const bool has_tf = has_topic(b, o.tf_topic);
-    const bag::TransformTree tree = has_tf ? bag::make_tree(b.poses(o.tf_topic)) : bag::TransformTree{};
+    if (has_tf) out.tree = bag::make_tree(b.poses(o.tf_topic));
+    const bag::TransformTree& tree = out.tree;
     const auto known = [&](const std::string& f) {
         return bag::has_frame(tree, f) || std::any_of(sensors.begin(), sensors.end(), [&](const Sensor& s) {
                    return bag::frame_name(s.frame) == bag::frame_name(f);

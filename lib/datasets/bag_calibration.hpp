@@ -2,14 +2,11 @@
 // Calibration of a ROS 1 bag's sensors: camera intrinsics from a sensor_msgs/CameraInfo topic, and each
 // sensor's T_body_sensor from /tf_static (tf2_msgs/TFMessage) between the body frame and the frame_id
 // of the sensor's messages. Rules: docs/datasets.md, "ROS 1 bags", Calibration.
+#include "bag/transforms.hpp"
 #include "datasets/convert.hpp"
 
 #include <optional>
 #include <string>
-
-namespace slamfuse::bag {
-class Bag;
-}
 
 namespace slamfuse::datasets {
 
@@ -30,6 +27,7 @@ struct CameraCalibration {
 
 struct BagCalibration {
     std::string body_frame;
+    bag::TransformTree tree;                              // the static transforms (empty without /tf_static)
     stream::Pose T_body_lidar, T_body_camera, T_body_imu; // identity when unknown (with a warning)
     std::optional<CameraCalibration> camera;
 };

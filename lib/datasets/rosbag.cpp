@@ -90,6 +90,24 @@ std::string choose(const bag::Bag& b, const std::string& given, const std::strin
     return {};
 }
 
+/// Ground truth of frame `child` becomes the body's: T_world_body = T_world_child T_child_body, with
+/// T_child_body from /tf_static. Unlinked frames stay as given, with a warning. Returns the frame the
+/// poses are of now (empty: not named by the topic).
+std::string move_to_body(geometry::Trajectory& gt, const std::string& child, const BagCalibration& calib,
+                         const std::string& what, ConvertReport& report) {
+    if (child.empty() || calib.body_frame.empty() || child == calib.body_frame) return child;
+    const auto T_child_body = bag::lookup(calib.tree, child, calib.body_frame);
+    if (!T_child_body) {
+        report.warnings.push_back(what + " is the pose of frame " + child +
+                                  ", not linked to the body frame " + calib.body_frame +
+                                  " in /tf_static: left in " + child);
+        return child;
+    }
+    for (geometry::Pose3& T : gt.poses)
+        T = T * *T_child_body;
+    return calib.body_frame;
+}
+
 } // namespace
 
 RosbagTopics default_topics(const std::string& dataset) {
@@ -170,13 +188,16 @@ ConvertReport convert_rosbag(const RosbagOptions& o, ConvertContext& out) {
             report.warnings.push_back(o.path + ": no IMU topic; no IMU");
         }
         geometry::Trajectory gt;
+        std::string gt_frame;
         if (!o.groundtruth.empty()) {
             gt = read_ground_truth(o.groundtruth);
         } else if (!pose_topic.empty()) {
             bag::BagSpec spec{o.path, pose_topic.substr(0, pose_topic.rfind('@')), ""};
             if (pose_topic.find('@') != std::string::npos)
                 spec.child = pose_topic.substr(pose_topic.rfind('@') + 1);
-            gt = bag::read_bag_trajectory(spec);
+            std::string child;
+            gt = bag::read_bag_trajectory(spec, &child);
+            gt_frame = move_to_body(gt, child, calib, o.path + ": ground truth " + pose_topic, report);
         } else {
             report.warnings.push_back(o.path + ": no pose topic (and no --groundtruth); no ground truth");
         }
@@ -193,6 +214,7 @@ ConvertReport convert_rosbag(const RosbagOptions& o, ConvertContext& out) {
         if (!imu_topic.empty()) info.extra["imu_topic"] = imu_topic;
         if (calib.camera) info.extra["camera_info_topic"] = calib.camera->topic;
         if (!gt.empty()) info.extra["groundtruth"] = o.groundtruth.empty() ? pose_topic : o.groundtruth;
+        if (!gt_frame.empty()) info.extra["groundtruth_frame"] = gt_frame;
         if (o.sync_hz > 0) info.extra["sync_hz"] = std::to_string(o.sync_hz);
         begin_stream(out.writer, info, out.provenance);
 

@@ -223,6 +223,16 @@ void write_calibrated_bag(const std::string& path) {
         bag.write("/camera/wrong_info", im.header.stamp, camera_info(stamp + 10'000'000LL, 8, 6));
         const sensor_msgs::Imu m = imu_message(stamp, {0, 0, 0}, {0, 0, 9.81}, "/imu_link");
         bag.write("/imu/data", m.header.stamp, m);
+        nav_msgs::Odometry g; // ground truth of the LiDAR's frame: at (k, 2, 0), unrotated, in map
+        g.header.stamp = ros_time(stamp);
+        g.header.frame_id = "map";
+        g.child_frame_id = "/os_sensor";
+        g.pose.pose.position.x = k;
+        g.pose.pose.position.y = 2;
+        g.pose.pose.orientation.w = 1;
+        bag.write("/ground_truth/os_sensor", g.header.stamp, g);
+        g.child_frame_id = "elsewhere"; // a frame /tf_static does not know
+        bag.write("/ground_truth/elsewhere", g.header.stamp, g);
     }
     bag.close();
 }

@@ -46,7 +46,9 @@ inline constexpr int kCalibratedScans = 3;
 /// /camera/image_raw (mono8 4 x 3, frame camera_optical) with /camera/camera_info (4 x 3, plumb_bob, D (-0.1,
 /// 0.01, 0.001, -0.002, 0.0005), K fx 100, fy 101, cx 2, cy 1.5, P fx = fy = 98, cx 2.5, cy 1.25) and
 /// /camera/wrong_info (the same for 8 x 6 images); /camera/image_rect holds the same images as
-/// /camera/image_raw.
+/// /camera/image_raw. Ground truth (Odometry in map, at the scans' times): /ground_truth/os_sensor (child
+/// "/os_sensor", at (k, 2, 0), unrotated) and /ground_truth/elsewhere (the same poses, child "elsewhere",
+/// a frame /tf_static does not have).
 void write_calibrated_bag(const std::string& path);
 
 /// Topics named as in the DARPA SubT reference bags, under a robot's namespace: kCalibratedScans times at
