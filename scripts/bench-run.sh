@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # make bench-run: the per-frame overhead of slam-run over calling the algorithm directly (run-bench), for
-# `null` on 640 x 480 RGB-D frames and for `kiss` on KITTI raw LiDAR scans (synthetic LiDAR when the
-# KITTI slice is missing), in-process, through --exec slam-adapter over pipes and over shared memory, and
+# `null` on 640 x 480 RGB-D frames and for `kiss` on 300 synthetic HDL-64-like LiDAR scans (KISS_INPUT=kitti:
+# the 40 KITTI raw scans), in-process, through --exec slam-adapter over pipes and over shared memory, and
 # through docker exec over pipes and over shared memory (when a docker daemon is reachable or a private
 # one can be started here, as scripts/docker/ does), all in one run.
 # Three figures per mode, each per frame and as a percentage of the compute per frame:
@@ -17,12 +17,16 @@
 # heavy algorithm's compute does not swamp the overhead; the start-up is the same command on a stream of no
 # frames (process start, docker exec, handshake; reported apart). Each figure comes from the run with the
 # least wall beyond its compute of REPS runs. Streams and outputs live in /dev/shm.
-# Usage: scripts/bench-run.sh BUILD_DIR   env: FRAMES (300), WIDTH x HEIGHT (640 x 480), REPS (2)
+# slam-run's output goes into a pipe read by a separate process (`cat` into a file), as in a pipeline; the
+# direct calls write nothing.
+# Usage: scripts/bench-run.sh BUILD_DIR   env: FRAMES (300), WIDTH x HEIGHT (640 x 480), REPS (2),
+#   KISS_INPUT (synthetic, or kitti: the 40-scan slice), KISS_FRAMES (300 synthetic scans)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=$(cd "$1" && pwd)
 bin="$build/bin"
 frames="${FRAMES:-300}" width="${WIDTH:-640}" height="${HEIGHT:-480}" reps="${REPS:-2}"
+kiss_source="${KISS_INPUT:-synthetic}" kiss_frames="${KISS_FRAMES:-300}"
 data="${SLAM_DATA:-../shared/data}"
 work=$(mktemp -d /dev/shm/slamfuse-bench-run.XXXXXX)
 shm="$work/shm" # the shared folder, bind-mounted into the box
@@ -45,12 +49,15 @@ kitti="$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync"
 algos="null"
 if "$bin/slam-run" --list | grep -q '^kiss:'; then
   algos="null kiss"
-  if [ -d "$kitti" ]; then
+  # Enough frames that a run's wall clock, not a few preempted frames, decides the figures: 300 synthetic
+  # HDL-64-like scans (2048 columns, about KITTI's 120k points a scan) along a 10 m/s corridor.
+  if [ "$kiss_source" = kitti ] && [ -d "$kitti" ]; then
     "$bin/slam-convert" kitti --no-images "$kitti" > "$work/kiss.slf"
     kiss_input="KITTI raw 2011_09_26_drive_0013 (40 scans)"
   else
-    "$bin/slam-convert" synthetic --sensors lidar --frames 40 --seed 1 -o "$work/kiss.slf"
-    kiss_input="synthetic LiDAR (40 scans)"
+    "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames "$kiss_frames" \
+      --beams 64 --columns 2048 --fov-up 2 --fov-down -24.8 --seed 1 -o "$work/kiss.slf"
+    kiss_input="synthetic HDL-64-like LiDAR ($kiss_frames scans, 2048 columns)"
   fi
 fi
 
@@ -88,7 +95,7 @@ PY
 best_run() {
   local best="" best_overhead m c w cw
   for _ in $(seq 1 "$reps"); do
-    m=$(measured "$1" "$work/out.slf" "$bin/slam-run" "${@:2}")
+    m=$(measured "$1" "|$work/out.slf" "$bin/slam-run" "${@:2}")
     c=$(recorded "$work/out.slf")
     read -r w _ _ <<< "$m"
     read -r cw _ _ <<< "$c"
