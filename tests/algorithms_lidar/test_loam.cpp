@@ -1,8 +1,10 @@
 // loam: its pieces against hand-computed values (curvature of hand-made rings, unreliable points, features
 // of a square room, line and plane fits, residuals and their Jacobians against finite differences, the
 // registration of a synthetic scene with a known offset), then end to end on the 40-frame KITTI raw slice
-// (issue 6's ATE targets, OXTS ground truth) and on a damaged copy of it.
+// (issue 6's ATE targets, OXTS ground truth), on a damaged copy of it, and on synthetic sequences against the
+// generator's exact trajectory.
 #include "kitti_slice.hpp"
+#include "support.hpp"
 
 #include "algorithms/loam/features.hpp"
 #include "algorithms/loam/registration.hpp"
@@ -14,8 +16,13 @@
 #include <cmath>
 
 using namespace slamfuse::algorithms::lidar;
+using slamfuse::test::ate;
+using slamfuse::test::bin;
 using slamfuse::test::check_damaged_slice;
 using slamfuse::test::check_kitti_targets;
+using slamfuse::test::evaluate;
+using slamfuse::test::run_algorithm;
+using slamfuse::test::sh;
 
 namespace {
 
@@ -261,4 +268,36 @@ TEST_CASE("loam meets the targets with rings from the elevation instead of the r
 
 TEST_CASE("loam reports damaged scans lost and carries on") {
     check_damaged_slice("loam");
+}
+
+TEST_CASE("loam tracks a synthetic loop and a 10 m/s corridor against the generator's exact trajectory") {
+    const auto generate = [](const std::string& name, const std::string& args) {
+        const std::string p = slamfuse::test::temp_dir() + "/loam_" + name + ".slam";
+        const slamfuse::test::Run r =
+            sh(bin("slam-convert") + " synthetic --sensors lidar --beams 16 " + args + " > '" + p + "'");
+        REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+        return p;
+    };
+    // The 30 m-radius loop at 5 m/s, 60 scans (30 m): the bound of kiss's test, under 0.3% of the path.
+    const nlohmann::json loop = evaluate(run_algorithm(generate("loop", "--frames 60"), "loam"), "se3");
+    MESSAGE("loam ATE se3 on the synthetic loop, 16 beams: " << ate(loop) << " m");
+    CHECK(loop["pairs"].get<int>() == 60);
+    CHECK(ate(loop) <= 0.08);
+
+    // The corridor at 10 m/s, 150 scans (150 m): 1 m of motion and up to 2.5 degrees of turn within a sweep,
+    // the yaw rate swaying every 3 s. Deskewed with the previous step's velocity only, the heading drifted
+    // ~0.4-0.5 deg/100 m (docs/algorithms-lidar.md); issue 6's aim, < 1% KITTI segment error, needs it
+    // below ~0.3 deg/100 m (a heading drifting w rad/m leaves w L / 2 of a segment of L m as lateral error).
+    const std::string out =
+        run_algorithm(generate("corridor", "--trajectory corridor --speed 10 --frames 150"), "loam");
+    const slamfuse::test::Run r = sh(bin("slam-eval") + " --json --kitti --align se3 < '" + out + "'");
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    const nlohmann::json corridor = nlohmann::json::parse(r.out);
+    const double t_err = corridor["kitti"]["t_err_pct"].get<double>();
+    const double r_err = corridor["kitti"]["r_err_deg_per_100m"].get<double>();
+    MESSAGE("loam on the 10 m/s corridor: " << corridor["pairs"] << " poses, 100 m segments " << t_err
+                                            << " %, " << r_err << " deg/100 m");
+    CHECK(corridor["pairs"].get<int>() >= 145);
+    CHECK(t_err < 1.0);
+    CHECK(r_err < 0.3);
 }

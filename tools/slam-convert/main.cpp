@@ -154,6 +154,10 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         synth_cmd->add_option("--fov-up", synth.lidar_config.fov_up_deg, "deg")->capture_default_str();
         synth_cmd->add_option("--fov-down", synth.lidar_config.fov_down_deg, "deg")->capture_default_str();
+        synth_cmd
+            ->add_option("--lidar-period", synth.lidar_config.period,
+                         "s a LiDAR revolution (0: every column at the stamp, no motion distortion)")
+            ->capture_default_str();
         synth_cmd->add_option("--range-noise", synth.lidar_config.range_noise, "LiDAR range noise sigma, m")
             ->capture_default_str();
         synth_cmd->add_option("--width", synth.camera.width, "camera image width")->capture_default_str();

@@ -13,6 +13,7 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
     .params = {{"max_range", "100", "metres; the one real parameter (map voxel = max_range / 100)"},
                {"min_range", "0", "metres; closer points are dropped (also the sensor's own min_range)"},
                {"deskew", "true", "motion-compensate scans that carry per-point times"},
+               {"deskew_passes", "1", "deskew and register again with the registered step's velocity"},
                {"vertical_correction", "auto",
                 "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0"}},
     .make =
@@ -21,6 +22,8 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
             config.max_range = p.number("max_range");
             config.min_range = p.number("min_range");
             config.deskew = p.flag("deskew");
+            config.deskew_passes = static_cast<int>(p.integer("deskew_passes"));
+            if (config.deskew_passes < 0) throw cli::UsageError("kiss: deskew_passes must be >= 0");
             if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
                 throw cli::UsageError("kiss: need 0 <= min_range < max_range and max_range > 1");
             const std::string correction = p.text("vertical_correction");

@@ -20,20 +20,22 @@ void KissOdometry::restart(const Eigen::Isometry3d& pose, const std::vector<Eige
 }
 
 Tracked KissOdometry::track(const Scan& input) {
-    Scan scan = range_filter(input, config_.min_range, config_.max_range);
+    const Scan filtered = range_filter(input, config_.min_range, config_.max_range);
     // Deskewed to the middle of the sweep; registered there; answered at the stamp (T_mid exp(-t_mid xi)).
-    const double t_mid = config_.deskew ? mid_time(scan) : 0;
-    const double at = scan.stamp_s + t_mid;
-    if (config_.deskew) deskew(scan, motion_.velocity, t_mid);
+    const double t_mid = config_.deskew ? mid_time(filtered) : 0;
+    const double at = filtered.stamp_s + t_mid;
     const double v = config_.voxel_size();
-    const std::vector<Eigen::Vector3d> map_points = voxel_downsample(scan.points, 0.5 * v);
-    const std::vector<Eigen::Vector3d> source = voxel_downsample(map_points, 1.5 * v);
-
+    Scan scan = filtered;
+    if (config_.deskew) deskew(scan, motion_.velocity, t_mid);
+    const std::vector<std::size_t> map_index = voxel_downsample_indices(scan.points, 0.5 * v);
+    std::vector<Eigen::Vector3d> map_points = gather(scan.points, map_index);
+    const std::vector<std::size_t> source_index = voxel_downsample_indices(map_points, 1.5 * v);
+    std::vector<Eigen::Vector3d> source = gather(map_points, source_index);
     Tracked out;
     if (source.size() < 10) {
         ++lost_in_row_;
-        out.lost_reason = std::to_string(scan.points.size()) + " of " + std::to_string(input.points.size()) +
-                          " points within range: too few to register";
+        out.lost_reason = std::to_string(filtered.points.size()) + " of " +
+                          std::to_string(input.points.size()) + " points within range: too few to register";
         return out;
     }
     if (!motion_.started) {
@@ -43,10 +45,28 @@ Tracked KissOdometry::track(const Scan& input) {
     }
     const Eigen::Isometry3d prediction = motion_.predict(at);
     const double sigma = threshold_.sigma();
-    const IcpResult icp =
-        register_scan(source, map_, prediction, {.max_distance = 3 * sigma, .kernel_scale = sigma / 3});
-    const double inlier_ratio = static_cast<double>(icp.inliers) / static_cast<double>(source.size());
-    if (inlier_ratio < config_.min_inlier_ratio || !icp.pose.matrix().allFinite()) {
+    const IcpSettings icp_settings{.max_distance = 3 * sigma, .kernel_scale = sigma / 3};
+    IcpResult icp = register_scan(source, map_, prediction, icp_settings);
+    // Deskewed again with the velocity of the step just registered (last pose to this one) instead of the
+    // previous step's, and registered again from the result (it starts within millimetres: a 10x coarser
+    // convergence test, the same result on KITTI for ~half the extra time).
+    IcpSettings refine = icp_settings;
+    refine.convergence *= 10;
+    const auto tracked = [&] {
+        return static_cast<double>(icp.inliers) >=
+                   config_.min_inlier_ratio * static_cast<double>(source.size()) &&
+               icp.pose.matrix().allFinite();
+    };
+    for (int pass = 0; pass < config_.deskew_passes && config_.deskew && filtered.has_times &&
+                       at > motion_.stamp && tracked();
+         ++pass) {
+        Scan kept = gather(filtered, map_index); // the same points, deskewed again from their raw coordinates
+        deskew(kept, se3_log(motion_.pose.inverse() * icp.pose) / (at - motion_.stamp), t_mid);
+        map_points = std::move(kept.points);
+        source = gather(map_points, source_index);
+        icp = register_scan(source, map_, icp.pose, refine);
+    }
+    if (!tracked()) {
         if (++lost_in_row_ >= config_.lost_before_restart) {
             restart(prediction, map_points, at);
             out.pose = motion_.pose;

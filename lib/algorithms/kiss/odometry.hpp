@@ -15,6 +15,7 @@ struct KissConfig {
     double max_range = 100.0;
     double min_range = 0.0;
     bool deskew = true;
+    int deskew_passes = 1; // deskew and register again with the velocity of the registered step
     double voxel_size() const { return max_range / 100; }
     std::size_t max_points_per_voxel = 20;
     double initial_sigma = 2.0;    // metres, before any model deviation is known

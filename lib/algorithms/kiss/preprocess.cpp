@@ -31,13 +31,39 @@ double mid_time(const Scan& scan) {
     return (*lo + *hi) / 2;
 }
 
-std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size) {
+std::vector<std::size_t> voxel_downsample_indices(const std::vector<Eigen::Vector3d>& points,
+                                                  double voxel_size) {
     std::unordered_set<Voxel, VoxelHash> seen;
     seen.reserve(points.size());
-    std::vector<Eigen::Vector3d> out;
+    std::vector<std::size_t> out;
     out.reserve(points.size() / 4);
-    for (const Eigen::Vector3d& p : points)
-        if (seen.insert(voxel_of(p, voxel_size)).second) out.push_back(p);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (seen.insert(voxel_of(points[i], voxel_size)).second) out.push_back(i);
+    return out;
+}
+
+std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size) {
+    return gather(points, voxel_downsample_indices(points, voxel_size));
+}
+
+std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<std::size_t>& indices) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(indices.size());
+    for (const std::size_t i : indices)
+        out.push_back(points[i]);
+    return out;
+}
+
+Scan gather(const Scan& scan, const std::vector<std::size_t>& indices) {
+    Scan out;
+    out.stamp_s = scan.stamp_s;
+    out.has_times = scan.has_times;
+    out.points = gather(scan.points, indices);
+    for (const std::size_t i : indices) {
+        out.times.push_back(scan.times[i]);
+        out.rings.push_back(scan.rings[i]);
+    }
     return out;
 }
 

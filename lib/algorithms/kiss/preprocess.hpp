@@ -33,6 +33,15 @@ double mid_time(const Scan& scan);
 
 /// One point per voxel of the given size: the first one met, an original measurement (not a centroid).
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size);
+/// The same selection as indices into `points`.
+std::vector<std::size_t> voxel_downsample_indices(const std::vector<Eigen::Vector3d>& points,
+                                                  double voxel_size);
+
+/// points[i] for each i of `indices`.
+std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<std::size_t>& indices);
+/// The scan's points (with their times and rings) at `indices`.
+Scan gather(const Scan& scan, const std::vector<std::size_t>& indices);
 
 std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
                                          const Eigen::Isometry3d& T);

@@ -17,6 +17,7 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
                 "metres; farther points are dropped, and map points farther from the sensor"},
                {"min_range", "0", "metres; closer points are dropped (also the sensor's own min_range)"},
                {"deskew", "true", "motion-compensate scans that carry per-point times"},
+               {"deskew_passes", "1", "deskew and register again with the registered step's velocity"},
                {"edge_voxel", "0.2", "metres; one edge point per voxel, in the scan and in the map"},
                {"plane_voxel", "0.4", "metres; one planar point per voxel, in the scan and in the map"},
                {"edges_per_sector", "20", "most edge points per ring sector (6 sectors a ring)"},
@@ -35,6 +36,7 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
             config.max_range = p.number("max_range");
             config.min_range = p.number("min_range");
             config.deskew = p.flag("deskew");
+            config.deskew_passes = static_cast<int>(p.integer("deskew_passes"));
             config.edge_voxel = p.number("edge_voxel");
             config.plane_voxel = p.number("plane_voxel");
             config.features.edges_per_sector = static_cast<int>(p.integer("edges_per_sector"));
@@ -47,9 +49,9 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
             if (!(config.edge_voxel > 0) || !(config.plane_voxel > 0))
                 throw cli::UsageError("loam: edge_voxel and plane_voxel must be positive");
             if (config.features.edges_per_sector < 1 || config.features.planes_per_sector < 1 ||
-                config.registration.max_iterations < 1)
-                throw cli::UsageError(
-                    "loam: edges_per_sector, planes_per_sector and iterations must be >= 1");
+                config.registration.max_iterations < 1 || config.deskew_passes < 0)
+                throw cli::UsageError("loam: edges_per_sector, planes_per_sector and iterations must be >= "
+                                      "1, deskew_passes >= 0");
             if (!(config.features.plane_threshold >= 0) ||
                 !(config.features.edge_threshold >= config.features.plane_threshold))
                 throw cli::UsageError("loam: need 0 <= plane_threshold <= edge_threshold");

@@ -25,24 +25,29 @@ void LoamOdometry::restart(const Eigen::Isometry3d& pose, const Features& featur
 }
 
 Tracked LoamOdometry::track(const Scan& input) {
-    Scan scan = range_filter(input, config_.min_range, config_.max_range);
+    const Scan filtered = range_filter(input, config_.min_range, config_.max_range);
     // Deskewed to the middle of the sweep, registered there, answered at the stamp (T_mid exp(-t_mid xi)).
-    const double t_mid = config_.deskew ? mid_time(scan) : 0;
-    const double at = scan.stamp_s + t_mid;
-    const std::vector<std::uint16_t> rings = assign_rings(scan, config_.rings);
-    if (config_.deskew) deskew(scan, motion_.velocity, t_mid);
-    Features features = extract_features(scan.points, ring_lines(scan.points, rings), config_.features);
-    features.edges = voxel_downsample(features.edges, config_.edge_voxel);
-    features.planes = voxel_downsample(features.planes, config_.plane_voxel);
-    features.flat = voxel_downsample(features.flat, config_.plane_voxel);
+    const double t_mid = config_.deskew ? mid_time(filtered) : 0;
+    const double at = filtered.stamp_s + t_mid;
+    const std::vector<std::uint16_t> rings = assign_rings(filtered, config_.rings);
+    const auto features_of = [&](const Vector6d& velocity) {
+        Scan scan = filtered;
+        if (config_.deskew) deskew(scan, velocity, t_mid);
+        Features f = extract_features(scan.points, ring_lines(scan.points, rings), config_.features);
+        f.edges = voxel_downsample(f.edges, config_.edge_voxel);
+        f.planes = voxel_downsample(f.planes, config_.plane_voxel);
+        f.flat = voxel_downsample(f.flat, config_.plane_voxel);
+        return f;
+    };
+    Features features = features_of(motion_.velocity);
 
     Tracked out;
     if (features.edges.size() < config_.min_edges || features.planes.size() < config_.min_planes) {
         ++lost_in_row_;
         out.lost_reason = std::to_string(features.edges.size()) + " edge and " +
                           std::to_string(features.planes.size()) + " planar features from " +
-                          std::to_string(scan.points.size()) + " of " + std::to_string(input.points.size()) +
-                          " points within range: too few to register";
+                          std::to_string(filtered.points.size()) + " of " +
+                          std::to_string(input.points.size()) + " points within range: too few to register";
         return out;
     }
     if (!motion_.started) {
@@ -54,11 +59,24 @@ Tracked LoamOdometry::track(const Scan& input) {
     // Only the first scan after a (re)start, predicted at rest, needs the wide first search.
     RegistrationSettings settings = config_.registration;
     if (has_velocity_) settings.coarse_distance = settings.max_distance;
-    const RegistrationResult reg = register_features(features, edge_map_, plane_map_, prediction, settings);
-    const std::size_t total = features.edges.size() + features.planes.size();
-    const std::size_t matched = reg.edge_matches + reg.plane_matches;
-    if (static_cast<double>(matched) < config_.min_match_ratio * static_cast<double>(total) ||
-        !reg.pose.matrix().allFinite()) {
+    RegistrationResult reg = register_features(features, edge_map_, plane_map_, prediction, settings);
+    std::size_t total = 0, matched = 0;
+    const auto tracked = [&] {
+        total = features.edges.size() + features.planes.size();
+        matched = reg.edge_matches + reg.plane_matches;
+        return static_cast<double>(matched) >= config_.min_match_ratio * static_cast<double>(total) &&
+               reg.pose.matrix().allFinite();
+    };
+    // Deskewed again with the velocity of the step just registered (last pose to this one) instead of the
+    // previous step's; the features are extracted again and registered from the result.
+    for (int pass = 0; pass < config_.deskew_passes && config_.deskew && filtered.has_times &&
+                       at > motion_.stamp && tracked();
+         ++pass) {
+        features = features_of(se3_log(motion_.pose.inverse() * reg.pose) / (at - motion_.stamp));
+        settings.coarse_distance = settings.max_distance;
+        reg = register_features(features, edge_map_, plane_map_, reg.pose, settings);
+    }
+    if (!tracked()) {
         if (++lost_in_row_ >= config_.lost_before_restart) {
             restart(prediction, features, at);
             out.pose = motion_.pose;

@@ -18,6 +18,7 @@ struct LoamConfig {
     double max_range = 100.0; // metres; also the radius of the local map around the sensor
     double min_range = 0.0;
     bool deskew = true;
+    int deskew_passes = 1;    // deskew, extract and register again with the velocity of the registered step
     double edge_voxel = 0.2;  // metres; the scan's edge points and the edge map, one point per voxel
     double plane_voxel = 0.4; // metres; the same for planar points
     double map_cell = 2.0;    // metres; the cells of the maps' neighbour search

@@ -91,6 +91,7 @@ ConvertReport generate(const GeneratorConfig& c, ConvertContext& out) {
         throw std::invalid_argument("--rate and --speed must be positive");
     if (c.lidar_config.beams < 1 || c.lidar_config.columns < 1)
         throw std::invalid_argument("LiDAR needs beams and columns");
+    if (!(c.lidar_config.period >= 0)) throw std::invalid_argument("--lidar-period must be >= 0");
     ConvertReport report;
     const std::int64_t period_ns = static_cast<std::int64_t>(std::llround(1e9 / c.rate_hz));
     const double duration = static_cast<double>(c.frames) * period_ns * 1e-9;
