@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace slamfuse::algorithms::lidar;
 using slamfuse::test::ate;
@@ -268,6 +269,28 @@ TEST_CASE("loam meets the targets with rings from the elevation instead of the r
 
 TEST_CASE("loam reports damaged scans lost and carries on") {
     check_damaged_slice("loam");
+}
+
+TEST_CASE("loam degrades on a KITTI slice with 90% of the points dropped instead of losing it") {
+    // ~12 000 points a scan left: the map is so sparse that most features have fewer than 5 map points
+    // within LOAM's 1 m. Before the second try at 2 m, slam-fuzz's 90% dropout of the slice lost every scan
+    // after the first (every pose at the origin); an estimate that tracks stays within a metre over the
+    // 45 m drive.
+    const std::string thinned = slamfuse::test::temp_dir() + "/dropout90.slam";
+    slamfuse::test::rewrite(slamfuse::test::kitti_stream(), thinned,
+                            [](std::uint64_t frame, std::vector<slamfuse::stream::Point>& points) {
+                                std::mt19937_64 rng(frame);
+                                std::vector<slamfuse::stream::Point> kept;
+                                for (const slamfuse::stream::Point& p : points)
+                                    if (rng() % 10 == 0) kept.push_back(p);
+                                points = std::move(kept);
+                                return true;
+                            });
+    const nlohmann::json aligned = evaluate(run_algorithm(thinned, "loam"), "se3");
+    REQUIRE(aligned.contains("ape"));
+    MESSAGE("loam ATE se3 with 90% of the points dropped: " << ate(aligned) << " m");
+    CHECK(aligned["pairs"].get<int>() == 40);
+    CHECK(ate(aligned) <= 1.0);
 }
 
 TEST_CASE("loam tracks a synthetic loop and a 10 m/s corridor against the generator's exact trajectory") {

@@ -67,6 +67,14 @@ Tracked LoamOdometry::track(const Scan& input) {
         return static_cast<double>(matched) >= config_.min_match_ratio * static_cast<double>(total) &&
                reg.pose.matrix().allFinite();
     };
+    // A sparse map (a thinned or sparse scan) may hold fewer than `neighbours` points within max_distance
+    // of most features: a scan that matches too few is registered again from the prediction with the
+    // neighbour search widened to sparse_distance (a dense map never gets here, so it is unchanged).
+    if (!tracked() && config_.sparse_distance > settings.max_distance) {
+        settings.max_distance = config_.sparse_distance;
+        settings.coarse_distance = std::max(settings.coarse_distance, settings.max_distance);
+        reg = register_features(features, edge_map_, plane_map_, prediction, settings);
+    }
     // Deskewed again with the velocity of the step just registered (last pose to this one) instead of the
     // previous step's; the features are extracted again and registered from the result.
     for (int pass = 0; pass < config_.deskew_passes && config_.deskew && filtered.has_times &&

@@ -27,6 +27,7 @@ struct LoamConfig {
     RingSpec rings;
     std::size_t min_edges = 10, min_planes = 50; // fewer features: the scan is lost
     double min_match_ratio = 0.5; // of the features with an accepted line or plane; below: lost (a jump)
+    double sparse_distance = 2.0; // metres; the neighbour radius of a second try when too few matched
     int lost_before_restart = 3;  // consecutive lost scans after which a new map starts
 };
 
