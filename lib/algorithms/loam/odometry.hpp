@@ -18,6 +18,7 @@ struct LoamConfig {
     double max_range = 100.0; // metres; also the radius of the local map around the sensor
     double min_range = 0.0;
     bool deskew = true;
+    int deskew_passes = 1;    // deskew, extract and register again with the velocity of the registered step
     double edge_voxel = 0.2;  // metres; the scan's edge points and the edge map, one point per voxel
     double plane_voxel = 0.4; // metres; the same for planar points
     double map_cell = 2.0;    // metres; the cells of the maps' neighbour search
@@ -26,6 +27,7 @@ struct LoamConfig {
     RingSpec rings;
     std::size_t min_edges = 10, min_planes = 50; // fewer features: the scan is lost
     double min_match_ratio = 0.5; // of the features with an accepted line or plane; below: lost (a jump)
+    double sparse_distance = 2.0; // metres; the neighbour radius of a second try when too few matched
     int lost_before_restart = 3;  // consecutive lost scans after which a new map starts
 };
 
