@@ -19,8 +19,10 @@ std::string quote(const std::string& word) {
 
 std::string join(const std::vector<std::string>& words) {
     std::string s;
-    for (const std::string& w : words)
-        s += (s.empty() ? "" : " ") + quote(w);
+    for (const std::string& w : words) {
+        if (!s.empty()) s += ' ';
+        s += quote(w);
+    }
     return s;
 }
 
