@@ -103,3 +103,19 @@ TEST_CASE("orb mono: teddy up to scale (Sim(3)) and a drone at rest never initia
     CHECK(rest.poses.empty());
     CHECK(rest.complete);
 }
+
+TEST_CASE("orb rgbd: points up to 30 m at 0.2 m a frame, no frame lost") {
+    // 80 frames at 20 Hz and 4 m/s: 16 m of the 30 m radius loop, the ground and objects up to 30 m deep.
+    // OpenCV's PnP RANSAC returns the EPnP solution over all its inliers, which over such a depth range
+    // can be far off (it once left 0-9 of about 380 inliers, and single frames were lost); the refinement
+    // from the predicted pose keeps every frame.
+    const std::string& in =
+        converted("synthetic --sensors rgbd --frames 80 --trajectory loop --speed 4 --rate 20");
+    const std::string out = run_orb(in, "--param mode=rgbd --param max_depth=30");
+    const RunOutput run = read_run_output(out);
+    CHECK(run.poses.size() == 80);
+    CHECK(count(run, stream::EventKind::TrackingLost) == 0);
+    const nlohmann::json j = evaluate(out);
+    MESSAGE("orb rgbd synthetic 16 m, points up to 30 m: ATE " << ate(j) << " m");
+    CHECK(ate(j) < 0.08); // under 0.5% of the path
+}

@@ -138,26 +138,27 @@ TEST_CASE("rgbd-odometry meets the issue's ATE target on TUM fr3/teddy, photomet
 TEST_CASE("rgbd-odometry tracks a clean synthetic RGB-D sequence without losing a frame") {
     const std::string syn = temp_dir() + "/synthetic.slam";
     const Run r = sh(bin("slam-convert") +
-                     " synthetic --sensors rgbd --frames 100 --speed 1 --rate 30 --size 10 > '" + syn + "'");
+                     " synthetic --sensors rgbd --frames 300 --speed 1 --rate 30 --size 10 > '" + syn + "'");
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    // 3.3 m of a 10 m radius loop at 30 frames/s (default 4 m depth range: the near ground and objects).
+    // 10 m of a 10 m radius loop at 30 frames/s (default 4 m depth range: the near ground and objects).
     // The images are clean and the ground truth exact: every frame must be tracked (the photometric
-    // alignment against the keyframe once fell into a wrong minimum at frame 47 and the frame was lost),
-    // with an ATE under 1% of the path, and no point further than 5% of it from the ground truth unaligned.
+    // alignment against the keyframe once fell into a wrong minimum at frame 47 and the frame was lost;
+    // with point-sampled texture, frames 129-138 were lost), with an ATE under 0.5% of the path, and no
+    // point further than 2% of it from the ground truth unaligned.
     const std::string out = run_algorithm(syn, "rgbd-odometry", "syn");
     const nlohmann::json j = evaluate(out);
     MESSAGE("rgbd-odometry synthetic ATE se3 " << ate(j) << " m over " << j["pairs"] << " frames");
-    CHECK(j["pairs"].get<int>() == 100);
+    CHECK(j["pairs"].get<int>() == 300);
     CHECK(count_events(j, "tracking-lost") == 0);
     CHECK(count_events(j, "relocalised") == 0);
-    CHECK(ate(j) <= 0.033);
-    CHECK(count_events(j, "keyframe") >= 10); // a keyframe every 10 cm at most
+    CHECK(ate(j) <= 0.05);
+    CHECK(count_events(j, "keyframe") >= 30); // a keyframe every 10 cm at most
     const Run origin = sh(bin("slam-eval") + " --json --align origin < '" + out + "'");
     REQUIRE(origin.exit_code == 0);
     const nlohmann::json unaligned = nlohmann::json::parse(origin.out);
     MESSAGE("largest distance from the ground truth, unaligned: " << unaligned["ape"]["trans"]["max"]
                                                                   << " m");
-    CHECK(unaligned["ape"]["trans"]["max"].get<double>() <= 0.167);
+    CHECK(unaligned["ape"]["trans"]["max"].get<double>() <= 0.2);
 }
 
 TEST_CASE("kinfu tracks the first 30 frames of TUM fr3/teddy") {

@@ -28,7 +28,7 @@ struct OrbConfig {
     int keyframe_interval = 30;   // frames; a keyframe at least this often
     int local_keyframes = 8;      // whose points form the local map tracked against
     // Depth.
-    double max_depth = 8; // metres; RGB-D points farther are not mapped
+    double max_depth = 30; // metres; RGB-D points farther are not mapped (far points hold the heading)
     double stereo_max_depth =
         120; // in baselines; stereo points farther are not mapped (far points hold the heading)
     double rgbd_baseline = 0.08; // metres; virtual baseline of the depth term in the bundle adjustment

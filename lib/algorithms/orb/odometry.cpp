@@ -153,15 +153,15 @@ TrackResult Odometry::track_local(Frame& frame) {
             match_by_projection(map_, local, frame, camera_, T_pred, widen * config_.search_radius,
                                 config_.match_distance, sigma_);
         const Correspondences c = gather(map_, frame, matches, sigma_);
-        if (const auto e =
-                estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px, config_.min_inliers)) {
+        if (const auto e = estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px,
+                                         config_.min_inliers, T_pred)) {
             // A second pass from the estimated pose finds the points the prediction missed.
             const std::vector<Match> more =
                 match_by_projection(map_, local, frame, camera_, e->T_cw, config_.search_radius / 2,
                                     config_.match_distance, sigma_);
             const Correspondences c2 = gather(map_, frame, more, sigma_);
-            const auto e2 =
-                estimate_pose(c2.world, c2.pixel, c2.sigma, camera_, config_.ransac_px, config_.min_inliers);
+            const auto e2 = estimate_pose(c2.world, c2.pixel, c2.sigma, camera_, config_.ransac_px,
+                                          config_.min_inliers, e->T_cw);
             if (e2 && e2->inliers >= e->inliers)
                 return accept(frame, e2->T_cw, inlier_pairs(more, e2->inlier), {});
             return accept(frame, e->T_cw, inlier_pairs(matches, e->inlier), {});
@@ -187,8 +187,8 @@ TrackResult Odometry::relocalise(Frame& frame) {
         for (Match& m : matches)
             m.point = point[static_cast<std::size_t>(m.point)];
         const Correspondences c = gather(map_, frame, matches, sigma_);
-        const auto e =
-            estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px, config_.reloc_inliers);
+        const auto e = estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px,
+                                     config_.reloc_inliers, T_last_);
         if (!e) continue;
         state_ = State::Tracking;
         velocity_ = Eigen::Isometry3d::Identity();

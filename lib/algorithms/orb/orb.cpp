@@ -190,7 +190,7 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
                 "new keyframe when fewer than this share of the reference keyframe's points are tracked"},
                {"keyframe_interval", "30", "frames; a keyframe at least this often"},
                {"local_keyframes", "8", "keyframes whose points form the local map"},
-               {"max_depth", "8", "metres; RGB-D depth beyond is not mapped"},
+               {"max_depth", "30", "metres; RGB-D depth beyond is not mapped"},
                {"stereo_max_depth", "120", "baselines; stereo points beyond are not mapped"},
                {"ba_window", "5", "keyframes in the sliding-window bundle adjustment (0: none)"},
                {"ba_iterations", "10", "Levenberg-Marquardt iterations of each bundle adjustment"},

@@ -18,12 +18,27 @@ Eigen::Isometry3d from_rt(const cv::Mat& rvec, const cv::Mat& tvec) {
     return T;
 }
 
+/// Inliers of T_cw: matches that project within threshold_px times their level scale.
+PoseEstimate count_inliers(const Eigen::Isometry3d& T_cw, const std::vector<Eigen::Vector3d>& world,
+                           const std::vector<Eigen::Vector2d>& pixel, const std::vector<double>& sigma,
+                           const Pinhole& camera, double threshold_px) {
+    PoseEstimate e{T_cw, std::vector<char>(world.size(), 0), 0};
+    if (!T_cw.matrix().allFinite()) return e;
+    for (std::size_t i = 0; i < world.size(); ++i) {
+        const Eigen::Vector3d pc = T_cw * world[i];
+        if (pc.z() <= 0) continue;
+        if ((camera.project(pc) - pixel[i]).norm() <= threshold_px * sigma[i]) e.inlier[i] = 1, ++e.inliers;
+    }
+    return e;
+}
+
 } // namespace
 
 std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& world,
                                           const std::vector<Eigen::Vector2d>& pixel,
                                           const std::vector<double>& sigma, const Pinhole& camera,
-                                          double threshold_px, int min_inliers) {
+                                          double threshold_px, int min_inliers,
+                                          const std::optional<Eigen::Isometry3d>& prior) {
     const int n = static_cast<int>(world.size());
     if (n < std::max(6, min_inliers)) return std::nullopt;
     std::vector<cv::Point3d> object(world.size());
@@ -36,32 +51,43 @@ std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& wo
                                               pixel[static_cast<std::size_t>(i)].y()};
     }
     const cv::Mat K(camera.K());
-    cv::Mat rvec, tvec;
-    std::vector<int> ransac_inliers;
+    std::optional<PoseEstimate> best;
     try {
+        cv::Mat rvec, tvec;
+        std::vector<int> ransac_inliers;
         if (!cv::solvePnPRansac(object, image, K, cv::noArray(), rvec, tvec, false, 200,
-                                static_cast<float>(threshold_px), 0.999, ransac_inliers, cv::SOLVEPNP_EPNP))
+                                static_cast<float>(threshold_px), 0.999, ransac_inliers, cv::SOLVEPNP_EPNP) ||
+            static_cast<int>(ransac_inliers.size()) < min_inliers)
             return std::nullopt;
-        if (static_cast<int>(ransac_inliers.size()) < min_inliers) return std::nullopt;
         std::vector<cv::Point3d> o;
         std::vector<cv::Point2d> p;
         for (int i : ransac_inliers)
             o.push_back(object[static_cast<std::size_t>(i)]), p.push_back(image[static_cast<std::size_t>(i)]);
-        cv::solvePnPRefineLM(o, p, K, cv::noArray(), rvec, tvec);
+        // OpenCV returns the EPnP solution over all of RANSAC's inliers, not the model that found them;
+        // on wide depth ranges (points from 0.5 to 30 m) that solution can be far off, and the
+        // Levenberg-Marquardt refinement from it does not recover. So the refinement also starts from
+        // the prior (the predicted pose) when there is one, and the start with more inliers wins.
+        std::vector<std::pair<cv::Mat, cv::Mat>> starts{{rvec, tvec}};
+        if (prior) {
+            cv::Mat R(3, 3, CV_64F), t(3, 1, CV_64F), r;
+            for (int i = 0; i < 3; ++i) {
+                t.at<double>(i) = prior->translation()[i];
+                for (int j = 0; j < 3; ++j)
+                    R.at<double>(i, j) = prior->linear()(i, j);
+            }
+            cv::Rodrigues(R, r);
+            starts.emplace_back(r, t);
+        }
+        for (auto& [r, t] : starts) {
+            cv::solvePnPRefineLM(o, p, K, cv::noArray(), r, t);
+            PoseEstimate e = count_inliers(from_rt(r, t), world, pixel, sigma, camera, threshold_px);
+            if (!best || e.inliers > best->inliers) best = std::move(e);
+        }
     } catch (const cv::Exception&) {
         return std::nullopt; // degenerate configuration
     }
-    PoseEstimate e{from_rt(rvec, tvec), std::vector<char>(world.size(), 0), 0};
-    if (!e.T_cw.matrix().allFinite()) return std::nullopt;
-    for (int i = 0; i < n; ++i) {
-        const Eigen::Vector3d pc = e.T_cw * world[static_cast<std::size_t>(i)];
-        if (pc.z() <= 0) continue;
-        const double err = (camera.project(pc) - pixel[static_cast<std::size_t>(i)]).norm();
-        if (err <= threshold_px * sigma[static_cast<std::size_t>(i)])
-            e.inlier[static_cast<std::size_t>(i)] = 1, ++e.inliers;
-    }
-    if (e.inliers < min_inliers) return std::nullopt;
-    return e;
+    if (!best || best->inliers < min_inliers) return std::nullopt;
+    return best;
 }
 
 } // namespace slamfuse::orb

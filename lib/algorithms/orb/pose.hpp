@@ -14,11 +14,12 @@ struct PoseEstimate {
     int inliers = 0;
 };
 
-/// `world[i]` seen at `pixel[i]` with level scale `sigma[i]` (the threshold grows with it).
-/// Nothing when fewer than `min_inliers` agree.
+/// `world[i]` seen at `pixel[i]` with level scale `sigma[i]` (the threshold grows with it). `prior`, a
+/// predicted T_cw, is a second start of the refinement. Nothing when fewer than `min_inliers` agree.
 std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& world,
                                           const std::vector<Eigen::Vector2d>& pixel,
                                           const std::vector<double>& sigma, const Pinhole& camera,
-                                          double threshold_px, int min_inliers);
+                                          double threshold_px, int min_inliers,
+                                          const std::optional<Eigen::Isometry3d>& prior = std::nullopt);
 
 } // namespace slamfuse::orb

@@ -77,31 +77,46 @@ void render_camera(const Scene& scene, const CameraConfig& c, const Eigen::Isome
     if (depth) depth->assign(n, 0);
     const Eigen::Matrix3d R = T.linear();
     const Eigen::Vector3d o = T.translation();
+    const int grid = std::max(1, c.supersampling);
     parallel_for(c.height, [&](std::size_t v_begin, std::size_t v_end) {
         Hit hit;
         for (std::size_t v = v_begin; v < v_end; ++v) {
             for (std::uint32_t u = 0; u < c.width; ++u) {
-                const Eigen::Vector3d ray((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
-                const double norm = ray.norm();
-                const Eigen::Vector3d d = R * (ray / norm);
                 const std::size_t k = static_cast<std::size_t>(v) * c.width + u;
-                // Sky: a soft gradient so images are never empty.
-                float shade = 0.75f - 0.25f * static_cast<float>(v) / c.height;
-                Eigen::Vector3f colour(0.55f, 0.7f, 0.9f);
-                if (cast(scene, o, d, c.max_range * norm, hit)) {
-                    shade = camera_texture(hit.point, hit.material);
-                    colour = material_color(hit.material);
-                    const double z = hit.t / norm; // distance along the optical axis
-                    if (depth && z <= c.max_range) {
+                // Depth from the ray through the pixel centre; intensity and colour the mean over a
+                // grid x grid set of rays spread evenly over the pixel (a box filter: no aliasing of the
+                // texture cells that get smaller than a pixel far away).
+                if (depth) {
+                    const Eigen::Vector3d ray((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
+                    const double norm = ray.norm();
+                    if (cast(scene, o, R * (ray / norm), c.max_range * norm, hit)) {
+                        const double z = hit.t / norm; // distance along the optical axis
                         const double raw = std::round(z * c.depth_scale);
                         (*depth)[k] = raw >= 65535 ? 0 : static_cast<std::uint16_t>(raw);
                     }
                 }
+                if (!rgb && !gray) continue;
+                float shade = 0;
+                Eigen::Vector3f colour(0, 0, 0);
+                for (int i = 0; i < grid; ++i)
+                    for (int j = 0; j < grid; ++j) {
+                        const double x = u + (j + 0.5) / grid - 0.5, y = v + (i + 0.5) / grid - 0.5;
+                        const Eigen::Vector3d ray((x - c.cx) / c.fx, (y - c.cy) / c.fy, 1.0);
+                        const double norm = ray.norm();
+                        float s = 0.75f - 0.25f * static_cast<float>(y) / c.height; // sky
+                        Eigen::Vector3f col(0.55f, 0.7f, 0.9f);
+                        if (cast(scene, o, R * (ray / norm), c.max_range * norm, hit)) {
+                            s = camera_texture(hit.point, hit.material);
+                            col = material_color(hit.material);
+                        }
+                        shade += s;
+                        colour += (s * col).cwiseMin(1.0f);
+                    }
+                const float w = 1.0f / static_cast<float>(grid * grid);
                 if (rgb)
                     for (int ch = 0; ch < 3; ++ch)
-                        (*rgb)[3 * k + ch] = static_cast<std::uint8_t>(
-                            std::lround(255.0f * std::min(1.0f, shade * colour[ch])));
-                if (gray) (*gray)[k] = static_cast<std::uint8_t>(std::lround(255.0f * shade));
+                        (*rgb)[3 * k + ch] = static_cast<std::uint8_t>(std::lround(255.0f * w * colour[ch]));
+                if (gray) (*gray)[k] = static_cast<std::uint8_t>(std::lround(255.0f * w * shade));
             }
         }
     });

@@ -33,11 +33,13 @@ struct CameraConfig {
     double fx = 250, fy = 250, cx = 159.5, cy = 119.5;
     double max_range = 60;
     double depth_scale = 1000; // Depth16 units per metre (mm); 0 = no return
+    int supersampling = 2;     // rays per pixel side averaged for intensity (1 = point sampling)
 };
 
 /// Pinhole camera (optical frame: x right, y down, z forward) at T_world_camera. Fills any of the outputs
-/// that are non-null: rgb (3 bytes a pixel, texture times material colour), gray (1 byte), depth (z in
-/// depth_scale units, 0 where nothing is within max_range).
+/// that are non-null: rgb (3 bytes a pixel, texture times material colour), gray (1 byte), both the mean of
+/// supersampling^2 rays spread evenly over the pixel; depth (z in depth_scale units of the ray through the
+/// pixel centre, 0 where nothing is within max_range).
 void render_camera(const Scene& scene, const CameraConfig& config, const Eigen::Isometry3d& T_world_camera,
                    std::vector<std::uint8_t>* rgb, std::vector<std::uint8_t>* gray,
                    std::vector<std::uint16_t>* depth);
