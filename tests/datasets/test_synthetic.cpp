@@ -151,6 +151,38 @@ TEST_CASE("synthetic: depth pixels back-project onto scene surfaces, colour and 
     CHECK(std::memcmp(l.data, r.data, l.data_size()) != 0);
 }
 
+TEST_CASE("synthetic: a camera pixel is the mean of 2x2 rays over it, its depth the ray through its centre") {
+    // Looking straight down from 1 m onto the bare ground (no boxes, no poles), with a wide pixel (1/8 m
+    // at 1 m, the texture cells are 0.25 m): each sub-pixel ray meets z = 0 at o + 1 m * R ray, by hand.
+    const syn::Scene bare;
+    syn::CameraConfig c;
+    c.width = 16, c.height = 12, c.fx = c.fy = 8, c.cx = 7.5, c.cy = 5.5;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1; // optical x = world x, y = -y, z = down
+    T.translation() = Eigen::Vector3d(0.37, 0.91, 1.0);
+    std::vector<std::uint8_t> gray;
+    std::vector<std::uint16_t> depth;
+    syn::render_camera(bare, c, T, nullptr, &gray, &depth);
+    int averaged = 0; // pixels whose value is not the texture at their centre
+    for (std::uint32_t v = 0; v < c.height; ++v)
+        for (std::uint32_t u = 0; u < c.width; ++u) {
+            const auto ground = [&](double x, double y) {
+                const Eigen::Vector3d p = T * Eigen::Vector3d((x - c.cx) / c.fx, (y - c.cy) / c.fy, 1.0);
+                return syn::camera_texture(p, 0);
+            };
+            float sum = 0;
+            for (double dy : {-0.25, 0.25})
+                for (double dx : {-0.25, 0.25})
+                    sum += ground(u + dx, v + dy);
+            const int expected = static_cast<int>(std::lround(255.0f * sum / 4));
+            const std::size_t k = v * c.width + u;
+            CHECK(std::abs(gray[k] - expected) <= 1);
+            CHECK(depth[k] == 1000); // z = 1 m along the optical axis, in mm
+            averaged += std::abs(gray[k] - static_cast<int>(std::lround(255.0f * ground(u, v)))) > 1;
+        }
+    CHECK(averaged > 10);
+}
+
 TEST_CASE("synthetic: the IMU reads the trajectory's derivatives") {
     // Loop of radius R at speed v, counter-clockwise: yaw rate v / R, centripetal acceleration v^2 / R to
     // the left (+y of the body), gravity reaction +9.81 on z, nothing forward.
