@@ -64,9 +64,9 @@ std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& wo
         for (int i : ransac_inliers)
             o.push_back(object[static_cast<std::size_t>(i)]), p.push_back(image[static_cast<std::size_t>(i)]);
         // OpenCV returns the EPnP solution over all of RANSAC's inliers, not the model that found them;
-        // on wide depth ranges (points from 0.5 to 30 m) that solution can be far off, and the
-        // Levenberg-Marquardt refinement from it does not recover. So the refinement also starts from
-        // the prior (the predicted pose) when there is one, and the start with more inliers wins.
+        // over points 0.5-30 m deep, that pose refined by Levenberg-Marquardt at times kept under 10 of
+        // about 380 RANSAC inliers. So the refinement also starts from the prior (the predicted pose)
+        // when there is one, and the start with more inliers wins.
         std::vector<std::pair<cv::Mat, cv::Mat>> starts{{rvec, tvec}};
         if (prior) {
             cv::Mat R(3, 3, CV_64F), t(3, 1, CV_64F), r;
