@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,12 @@ struct Record;
 struct WriterOptions {
     bool payload_crc = true;            // CRC-32C of every payload this writer encodes
     std::size_t buffer_size = 1u << 20; // small records are gathered; large payloads go out directly
+    // The system calls on a thread of the writer's own, so that a stage computes while its output drains
+    // into a slow next stage: gathered records and sendfile ranges are queued in order (the caller's
+    // memory is never referenced after a call returns; a large payload from it is written at once, after
+    // the queue). A write error surfaces at a later call, finish() or flush(). The files of forwarded
+    // records must stay open until then (or until the writer is destroyed, which writes the queue first).
+    bool background = false;
 };
 
 /// Writes a stream to a file descriptor. The file header goes out at construction; finish() writes
@@ -42,18 +49,22 @@ class Writer {
     void forward(const Record& record);
 
     void finish();
+    /// Everything written so far is out (in the background mode too, once it returns).
     void flush();
     std::uint64_t records() const { return sequence_; }
     std::uint64_t bytes() const { return bytes_; }
 
   private:
+    struct Background;
     void emit(RecordHeader header, std::span<const std::byte> head, std::span<const std::byte> body);
     void append(std::span<const std::byte> bytes);
-    void write_all(std::initializer_list<std::span<const std::byte>> parts);
-    void send_file(int in_fd, std::uint64_t offset, std::uint64_t size);
+    void hand_over();                     // the gathered bytes to the output (queued in the background mode)
+    std::vector<std::byte> take_buffer(); // the gathered bytes, leaving an empty buffer in their place
+    void drain();                         // waits until the queue is out; rethrows its write error
 
     int fd_;
     WriterOptions options_;
+    std::unique_ptr<Background> background_;
     std::vector<std::byte> buffer_;
     std::uint64_t sequence_ = 0;
     std::uint64_t bytes_ = 0;

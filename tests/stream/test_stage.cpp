@@ -7,17 +7,21 @@
 
 #include <doctest/doctest.h>
 
+#include <csignal>
+#include <unistd.h>
+
 using namespace slamfuse;
 using namespace slamfuse::stream;
 
 namespace {
 
-std::vector<std::byte> run_stage(const std::vector<std::byte>& input, test::ReadPath path, bool& failed) {
+std::vector<std::byte> run_stage(const std::vector<std::byte>& input, test::ReadPath path, bool& failed,
+                                 WriterOptions options = {}) {
     const std::string out = test::temp_dir() + "/out.slf";
     std::FILE* f = std::fopen(out.c_str(), "wb");
     failed = false;
     test::with_reader(input, path, [&](Reader& reader) {
-        Writer w(::fileno(f));
+        Writer w(::fileno(f), options);
         StageOutput stage(w, Provenance{"stage-b", "2", {"--x"}, ""});
         try {
             forward_all(reader, stage);
@@ -91,4 +95,44 @@ TEST_CASE("a truncated input reaches the next stage record by record, and the ou
         CHECK(records == 12 + 1); // the 12 whole records and this stage's provenance
         CHECK(truncated);
     }
+}
+
+TEST_CASE("the background writer writes the bytes the direct one writes, also for a truncated input") {
+    // 320 x 240 images: 77 KiB colour and 154 KiB depth payloads, forwarded by sendfile from a mapping;
+    // a 4 KiB buffer hands the gathered small records over every few records.
+    const test::SampleSpec spec{.frames = 4, .width = 320, .height = 240, .points = 3000};
+    const auto full = test::sample_bytes(spec);
+    const auto offsets = test::record_offsets(full);
+    const std::vector<std::byte> cut(full.begin(),
+                                     full.begin() + static_cast<std::ptrdiff_t>(offsets[15] + 70));
+    for (const auto* input : {&full, &cut})
+        for (auto path : test::kReadPaths) {
+            bool failed_direct, failed_background;
+            const auto direct = run_stage(*input, path, failed_direct, {.buffer_size = 4096});
+            const auto background =
+                run_stage(*input, path, failed_background, {.buffer_size = 4096, .background = true});
+            CHECK(failed_direct == (input == &cut));
+            CHECK(failed_background == failed_direct);
+            CHECK(background.size() == direct.size());
+            CHECK(background == direct);
+        }
+}
+
+TEST_CASE("the background writer reports a closed next stage as BrokenPipe") {
+    std::signal(SIGPIPE, SIG_IGN);
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    ::close(fds[0]); // the next stage is gone
+    Writer w(fds[1], {.background = true});
+    const std::vector<std::byte> small(1024, std::byte{7}); // gathered, then written by the thread
+    bool broken = false;
+    try {
+        for (int i = 0; i < 4096; ++i)
+            w.write(RecordType::Event, RecordMeta{0, 0, 0}, Payload{{}, small});
+        w.finish();
+    } catch (const BrokenPipe&) {
+        broken = true;
+    }
+    CHECK(broken);
+    ::close(fds[1]);
 }

@@ -120,7 +120,8 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     }
 
     stream::Reader reader(cli::open_input(io.input, io.force));
-    stream::Writer writer(cli::open_output(io.output, io.force));
+    // The output drains on the writer's thread while the algorithm computes (docs/benchmarks.md).
+    stream::Writer writer(cli::open_output(io.output, io.force), {.background = true});
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
     if (summary.failures > 0)
