@@ -9,13 +9,7 @@
 #    dropout and range noise grow.
 # Usage: scripts/bench-lidar.sh BUILD_DIR  -> bench/results/lidar.json and tables on stdout.
 # SYNTH_FRAMES (default 1000) shortens the synthetic sequences for a quick check.
-set -euo pipefail
-build=${1:-build}
-root=$(cd "$(dirname "$0")/.." && pwd)
-data=${SLAM_DATA:-$root/../shared/data}
-bin=$build/bin
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/bench-common.sh"
 
 "$bin/slam-convert" kitti --no-images "$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync" > "$tmp/kitti.slam"
 

@@ -5,15 +5,7 @@
 # The baseline, measured in the same run on the same frames, is the same OpenCV odometry frame to frame
 # (kf_translation=0 kf_rotation=0: every frame a keyframe): accuracy and speed are also given as ratios to it.
 # Usage: scripts/bench-rgbd.sh BUILD_DIR  -> bench/results/rgbd.json and a table on stdout.
-set -euo pipefail
-build=${1:-build}
-root=$(cd "$(dirname "$0")/.." && pwd)
-data=${SLAM_DATA:-$root/../shared/data}
-bin=$build/bin
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cores="taskset -c 0,1" # frames/s on 2 cores
-command -v taskset > /dev/null || cores=""
+. "$(dirname "$0")/bench-common.sh"
 
 "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" > "$tmp/teddy.slam" 2> /dev/null
 # 3000 frames at 30 Hz and 2 m/s: 200 m around a loop of radius 30 m (a lap and a twelfth), for ATE and

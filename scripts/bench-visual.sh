@@ -4,15 +4,7 @@
 # on TUM fr3/teddy. The baseline, measured in the same run, is orb without its bundle adjustment
 # (ba_window=0): accuracy and speed are also given as ratios to it.
 # Usage: scripts/bench-visual.sh BUILD_DIR  -> bench/results/visual.json and a table on stdout.
-set -euo pipefail
-build=${1:-build}
-root=$(cd "$(dirname "$0")/.." && pwd)
-data=${SLAM_DATA:-$root/../shared/data}
-bin=$build/bin
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cores="taskset -c 0,1" # frames/s on 2 cores
-command -v taskset > /dev/null || cores=""
+. "$(dirname "$0")/bench-common.sh"
 
 "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" > "$tmp/teddy.slam" 2> /dev/null
 v101="$data/euroc/V1_01_easy"
