@@ -154,18 +154,18 @@ TEST_CASE("rosbag --body-frame imu_link: the extrinsics relative to the IMU") {
 TEST_CASE("rosbag: ground truth of another frame is moved into the body frame through /tf_static") {
     datasets::RosbagOptions o = options();
     o.topics.pose = "/ground_truth/os_sensor";
-    const auto gt_poses = [](const test::Converted& c) {
-        std::vector<stream::Pose> out;
-        for (const auto* r : c.of(stream::RecordType::GroundTruthPose, c.sensor("groundtruth").id))
-            out.push_back(test::pose_of(*r).pose);
-        return out;
-    };
-    SUBCASE("body base_link: T_map_base = T_map_os T_os_base") {
+    // The converted stream (complete) and its ground-truth poses, one per scan.
+    const auto convert = [&](std::vector<stream::Pose>& poses) {
         const test::Converted c = test::convert([&](auto& ctx) { return datasets::convert_rosbag(o, ctx); });
         REQUIRE(c.complete);
-        CHECK(c.info.extra.at("groundtruth_frame") == "base_link");
-        const auto poses = gt_poses(c);
+        for (const auto* r : c.of(stream::RecordType::GroundTruthPose, c.sensor("groundtruth").id))
+            poses.push_back(test::pose_of(*r).pose);
         REQUIRE(poses.size() == std::size_t(test::kCalibratedScans));
+        return c;
+    };
+    std::vector<stream::Pose> poses;
+    SUBCASE("body base_link: T_map_base = T_map_os T_os_base") {
+        CHECK(convert(poses).info.extra.at("groundtruth_frame") == "base_link");
         // T_os_base = inverse of (R_z(pi/2), (0.1, 0, 0.3)): R_z(-pi/2), t = -R_z(-pi/2) (0.1, 0, 0.3) =
         // (0, 0.1, -0.3); after the unrotated T_map_os at (k, 2, 0): (k, 2.1, -0.3), R_z(-pi/2).
         for (std::size_t k = 0; k < poses.size(); ++k)
@@ -173,24 +173,18 @@ TEST_CASE("rosbag: ground truth of another frame is moved into the body frame th
     }
     SUBCASE("body os_sensor: the poses as the topic gives them") {
         o.body_frame = "os_sensor";
-        const test::Converted c = test::convert([&](auto& ctx) { return datasets::convert_rosbag(o, ctx); });
-        REQUIRE(c.complete);
-        CHECK(c.info.extra.at("groundtruth_frame") == "os_sensor");
-        const auto poses = gt_poses(c);
-        REQUIRE(poses.size() == std::size_t(test::kCalibratedScans));
+        CHECK(convert(poses).info.extra.at("groundtruth_frame") == "os_sensor");
         for (std::size_t k = 0; k < poses.size(); ++k)
             check_pose(poses[k], {double(k), 2, 0}, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
     }
     SUBCASE("a frame /tf_static does not link: left as given, with a warning") {
         o.topics.pose = "/ground_truth/elsewhere";
-        const test::Converted c = test::convert([&](auto& ctx) { return datasets::convert_rosbag(o, ctx); });
-        REQUIRE(c.complete);
+        const test::Converted c = convert(poses);
         CHECK(c.info.extra.at("groundtruth_frame") == "elsewhere");
         CHECK(has_warning(c.warnings,
                           "is the pose of frame elsewhere, not linked to the body frame base_link"));
-        const auto poses = gt_poses(c);
-        REQUIRE_FALSE(poses.empty());
-        check_pose(poses[1], {1, 2, 0}, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
+        for (std::size_t k = 0; k < poses.size(); ++k)
+            check_pose(poses[k], {double(k), 2, 0}, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
     }
 }
 

@@ -25,10 +25,10 @@ Tracked KissOdometry::track(const Scan& input) {
     const double t_mid = config_.deskew ? mid_time(filtered) : 0;
     const double at = filtered.stamp_s + t_mid;
     const double v = config_.voxel_size();
-    Scan scan = filtered;
-    if (config_.deskew) deskew(scan, motion_.velocity, t_mid);
-    const std::vector<std::size_t> map_index = voxel_downsample_indices(scan.points, 0.5 * v);
-    std::vector<Eigen::Vector3d> map_points = gather(scan.points, map_index);
+    const std::vector<Eigen::Vector3d> points =
+        config_.deskew ? deskewed(filtered, motion_.velocity, t_mid) : filtered.points;
+    const std::vector<std::size_t> map_index = voxel_downsample_indices(points, 0.5 * v);
+    std::vector<Eigen::Vector3d> map_points = gather(points, map_index);
     const std::vector<std::size_t> source_index = voxel_downsample_indices(map_points, 1.5 * v);
     std::vector<Eigen::Vector3d> source = gather(map_points, source_index);
     Tracked out;
@@ -60,9 +60,9 @@ Tracked KissOdometry::track(const Scan& input) {
     for (int pass = 0; pass < config_.deskew_passes && config_.deskew && filtered.has_times &&
                        at > motion_.stamp && tracked();
          ++pass) {
-        Scan kept = gather(filtered, map_index); // the same points, deskewed again from their raw coordinates
-        deskew(kept, se3_log(motion_.pose.inverse() * icp.pose) / (at - motion_.stamp), t_mid);
-        map_points = std::move(kept.points);
+        // the same points, deskewed again from their raw coordinates
+        map_points = deskewed(filtered, map_index,
+                              se3_log(motion_.pose.inverse() * icp.pose) / (at - motion_.stamp), t_mid);
         source = gather(map_points, source_index);
         icp = register_scan(source, map_, icp.pose, refine);
     }

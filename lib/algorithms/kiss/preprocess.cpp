@@ -19,10 +19,28 @@ Scan range_filter(const Scan& scan, double min_range, double max_range) {
     return out;
 }
 
-void deskew(Scan& scan, const Vector6d& twist_per_s, double reference) {
-    if (!scan.has_times) return;
-    for (std::size_t i = 0; i < scan.points.size(); ++i)
-        scan.points[i] = se3_exp((scan.times[i] - reference) * twist_per_s) * scan.points[i];
+namespace {
+Eigen::Vector3d deskewed_point(const Scan& scan, std::size_t i, const Vector6d& twist_per_s,
+                               double reference) {
+    return se3_exp((scan.times[i] - reference) * twist_per_s) * scan.points[i];
+}
+} // namespace
+
+std::vector<Eigen::Vector3d> deskewed(const Scan& scan, const Vector6d& twist_per_s, double reference) {
+    if (!scan.has_times) return scan.points;
+    std::vector<Eigen::Vector3d> out(scan.points.size());
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = deskewed_point(scan, i, twist_per_s, reference);
+    return out;
+}
+
+std::vector<Eigen::Vector3d> deskewed(const Scan& scan, const std::vector<std::size_t>& indices,
+                                      const Vector6d& twist_per_s, double reference) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(indices.size());
+    for (const std::size_t i : indices)
+        out.push_back(scan.has_times ? deskewed_point(scan, i, twist_per_s, reference) : scan.points[i]);
+    return out;
 }
 
 double mid_time(const Scan& scan) {
@@ -52,18 +70,6 @@ std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& points,
     out.reserve(indices.size());
     for (const std::size_t i : indices)
         out.push_back(points[i]);
-    return out;
-}
-
-Scan gather(const Scan& scan, const std::vector<std::size_t>& indices) {
-    Scan out;
-    out.stamp_s = scan.stamp_s;
-    out.has_times = scan.has_times;
-    out.points = gather(scan.points, indices);
-    for (const std::size_t i : indices) {
-        out.times.push_back(scan.times[i]);
-        out.rings.push_back(scan.rings[i]);
-    }
     return out;
 }
 

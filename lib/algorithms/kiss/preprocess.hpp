@@ -24,8 +24,11 @@ Scan range_filter(const Scan& scan, double min_range, double max_range);
 
 /// Motion compensation with a constant velocity `twist_per_s` (the sensor's motion in its own frame, per
 /// second): a point measured at time t from the stamp is moved to the sensor frame at time `reference`,
-/// p' = exp((t - reference) xi) p.
-void deskew(Scan& scan, const Vector6d& twist_per_s, double reference);
+/// p' = exp((t - reference) xi) p. The scan's points as measured when it has no times.
+std::vector<Eigen::Vector3d> deskewed(const Scan& scan, const Vector6d& twist_per_s, double reference);
+/// The same for the points at `indices` only.
+std::vector<Eigen::Vector3d> deskewed(const Scan& scan, const std::vector<std::size_t>& indices,
+                                      const Vector6d& twist_per_s, double reference);
 
 /// The middle of the scan's point times, (min + max) / 2 (0 without times): deskewing to it halves the
 /// largest extrapolation of the velocity, and so the distortion a velocity error leaves.
@@ -40,8 +43,6 @@ std::vector<std::size_t> voxel_downsample_indices(const std::vector<Eigen::Vecto
 /// points[i] for each i of `indices`.
 std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& points,
                                     const std::vector<std::size_t>& indices);
-/// The scan's points (with their times and rings) at `indices`.
-Scan gather(const Scan& scan, const std::vector<std::size_t>& indices);
 
 std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
                                          const Eigen::Isometry3d& T);

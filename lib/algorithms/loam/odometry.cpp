@@ -31,9 +31,9 @@ Tracked LoamOdometry::track(const Scan& input) {
     const double at = filtered.stamp_s + t_mid;
     const std::vector<std::uint16_t> rings = assign_rings(filtered, config_.rings);
     const auto features_of = [&](const Vector6d& velocity) {
-        Scan scan = filtered;
-        if (config_.deskew) deskew(scan, velocity, t_mid);
-        Features f = extract_features(scan.points, ring_lines(scan.points, rings), config_.features);
+        const std::vector<Eigen::Vector3d> points =
+            config_.deskew ? deskewed(filtered, velocity, t_mid) : filtered.points;
+        Features f = extract_features(points, ring_lines(points, rings), config_.features);
         f.edges = voxel_downsample(f.edges, config_.edge_voxel);
         f.planes = voxel_downsample(f.planes, config_.plane_voxel);
         f.flat = voxel_downsample(f.flat, config_.plane_voxel);

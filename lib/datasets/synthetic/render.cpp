@@ -78,6 +78,13 @@ void render_camera(const Scene& scene, const CameraConfig& c, const Eigen::Isome
     const Eigen::Matrix3d R = T.linear();
     const Eigen::Vector3d o = T.translation();
     const int grid = std::max(1, c.supersampling);
+    // The ray through image point (x, y) cast into the scene up to max_range along the optical axis: the
+    // ray's length per unit of depth (to turn hit.t into z), or 0 for no hit.
+    const auto cast_pixel = [&](double x, double y, Hit& hit) {
+        const Eigen::Vector3d ray((x - c.cx) / c.fx, (y - c.cy) / c.fy, 1.0);
+        const double norm = ray.norm();
+        return cast(scene, o, R * (ray / norm), c.max_range * norm, hit) ? norm : 0.0;
+    };
     parallel_for(c.height, [&](std::size_t v_begin, std::size_t v_end) {
         Hit hit;
         for (std::size_t v = v_begin; v < v_end; ++v) {
@@ -87,9 +94,7 @@ void render_camera(const Scene& scene, const CameraConfig& c, const Eigen::Isome
                 // grid x grid set of rays spread evenly over the pixel (a box filter: no aliasing of the
                 // texture cells that get smaller than a pixel far away).
                 if (depth) {
-                    const Eigen::Vector3d ray((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
-                    const double norm = ray.norm();
-                    if (cast(scene, o, R * (ray / norm), c.max_range * norm, hit)) {
+                    if (const double norm = cast_pixel(double(u), double(v), hit)) {
                         const double z = hit.t / norm; // distance along the optical axis
                         const double raw = std::round(z * c.depth_scale);
                         (*depth)[k] = raw >= 65535 ? 0 : static_cast<std::uint16_t>(raw);
@@ -101,11 +106,9 @@ void render_camera(const Scene& scene, const CameraConfig& c, const Eigen::Isome
                 for (int i = 0; i < grid; ++i)
                     for (int j = 0; j < grid; ++j) {
                         const double x = u + (j + 0.5) / grid - 0.5, y = v + (i + 0.5) / grid - 0.5;
-                        const Eigen::Vector3d ray((x - c.cx) / c.fx, (y - c.cy) / c.fy, 1.0);
-                        const double norm = ray.norm();
                         float s = 0.75f - 0.25f * static_cast<float>(y) / c.height; // sky
                         Eigen::Vector3f col(0.55f, 0.7f, 0.9f);
-                        if (cast(scene, o, R * (ray / norm), c.max_range * norm, hit)) {
+                        if (cast_pixel(x, y, hit)) {
                             s = camera_texture(hit.point, hit.material);
                             col = material_color(hit.material);
                         }
