@@ -5,7 +5,7 @@
 # SLAMFUSE_ALGORITHMS limits the build to the named folders (e.g. "null;gt"); empty builds every one.
 set(SLAMFUSE_ALGORITHMS "" CACHE STRING "Algorithm folders of lib/algorithms/ to build (empty: all)")
 add_library(slam_algorithms OBJECT)
-target_link_libraries(slam_algorithms PUBLIC slam_run)
+target_link_libraries(slam_algorithms PUBLIC slam_algorithm)
 file(GLOB SLAMFUSE_ALGORITHM_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${SLAMFUSE_ALGORITHM_DIRS})
   get_filename_component(algorithm ${dir} NAME)

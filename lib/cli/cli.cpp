@@ -82,15 +82,25 @@ int open_output(const std::string& path, bool force) {
     return fd;
 }
 
+namespace {
+void say(const char* kind, const std::string& message) {
+    std::fprintf(stderr, "%s: %s: %s\n", g_tool.c_str(), kind, message.c_str());
+}
+} // namespace
+
 void warn(const std::string& message) {
-    std::fprintf(stderr, "%s: warning: %s\n", g_tool.c_str(), message.c_str());
+    say("warning", message);
+}
+void note(const std::string& message) {
+    say("note", message);
 }
 
 stream::Provenance provenance(int argc, char** argv) {
     stream::Provenance p;
     p.tool = g_tool;
     p.version = kVersion;
-    for (int i = 1; i < argc; ++i) p.args.emplace_back(argv[i]);
+    for (int i = 1; i < argc; ++i)
+        p.args.emplace_back(argv[i]);
     // No wall-clock time by default, so that the same input and arguments give the same bytes;
     // SOURCE_DATE_EPOCH (the reproducible-builds convention) sets one.
     if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) {

@@ -1,5 +1,6 @@
 #pragma once
 // Behaviour every slamfuse tool shares: errors, exit codes, terminal guards, inputs and outputs.
+#include "errors/errors.hpp"
 #include "stream/records.hpp"
 
 #include <functional>
@@ -9,27 +10,14 @@
 
 namespace slamfuse::cli {
 
-/// Exit codes of every tool (docs/cli.md).
-enum Exit : int {
-    kOk = 0,
-    kFailure = 1, // the job failed: missing file, bad dataset, failed check
-    kUsage = 2,   // bad command line or config
-    kCorrupt = 3, // corrupt or truncated input stream
-};
-
-/// Bad command line or configuration: exit 2.
-class UsageError : public std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-/// Any failure with a chosen exit code.
-class Failure : public std::runtime_error {
-  public:
-    Failure(const std::string& what, int code = kFailure) : std::runtime_error(what), code_(code) {}
-    int code() const { return code_; }
-
-  private:
-    int code_;
-};
+// The error kinds and exit codes (UsageError, Failure, kUsage, ...) are in errors/errors.hpp. The
+// spellings cli::UsageError etc. remain for the tools until every tool uses the plain ones.
+using slamfuse::Failure;
+using slamfuse::kCorrupt;
+using slamfuse::kFailure;
+using slamfuse::kOk;
+using slamfuse::kUsage;
+using slamfuse::UsageError;
 
 /// Runs a tool's body, prints any error once as "<tool>: error: <message>" and maps it to an exit code:
 /// UsageError 2, stream::StreamError 3, Failure its code, anything else 1. A broken pipe downstream
@@ -46,6 +34,8 @@ int open_output(const std::string& path, bool force);
 
 /// Prints "<tool>: warning: <message>" on stderr.
 void warn(const std::string& message);
+/// Prints "<tool>: note: <message>" on stderr.
+void note(const std::string& message);
 
 /// The provenance record of this stage: tool, version, arguments; a time only from SOURCE_DATE_EPOCH.
 stream::Provenance provenance(int argc, char** argv);

@@ -1,9 +1,9 @@
 #include "run/adapter.hpp"
 
-#include "cli/cli.hpp"
+#include "errors/errors.hpp"
 #include "run/fifo.hpp"
 #include "run/input_watch.hpp"
-#include "run/params.hpp"
+#include "run/param_sources.hpp"
 #include "run/protocol.hpp"
 #include "run/runner.hpp"
 #include "run/shm.hpp"
@@ -18,12 +18,12 @@ namespace slamfuse::run {
 namespace {
 
 /// The algorithm to serve, and its parameters; a refusal is a UsageError.
-const AlgorithmInfo& choose(const std::string& fixed, const Request& request) {
+const algorithm::AlgorithmInfo& choose(const std::string& fixed, const Request& request) {
     if (!fixed.empty() && !request.algorithm.empty() && fixed != request.algorithm)
-        throw cli::UsageError("this adapter serves '" + fixed + "', not '" + request.algorithm + "'");
+        throw UsageError("this adapter serves '" + fixed + "', not '" + request.algorithm + "'");
     const std::string name = fixed.empty() ? request.algorithm : fixed;
-    if (name.empty()) throw cli::UsageError("no algorithm named: give slam-adapter ALGO or slam-run ALGO");
-    return require_algorithm(name);
+    if (name.empty()) throw UsageError("no algorithm named: give slam-adapter ALGO or slam-run ALGO");
+    return algorithm::require_algorithm(name);
 }
 
 /// A slot reference that cannot be resolved: the driver's stream is corrupt.
@@ -85,12 +85,13 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
         version_error = e.what();
     }
 
-    const AlgorithmInfo* info = nullptr;
+    const algorithm::AlgorithmInfo* info = nullptr;
     std::unique_ptr<Runner> runner;
     std::string refusal;
     try {
         info = &choose(algorithm, request);
-        runner = make_local_runner(*info, resolve_params(info->params, request.params, info->name));
+        runner =
+            make_local_runner(*info, algorithm::resolve_params(info->params, request.params, info->name));
     } catch (const std::exception& e) {
         refusal = e.what();
     }
@@ -108,14 +109,14 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
             hello.shm && !request.fifo_down.empty() && is_fifo(request.fifo_down) && is_fifo(request.fifo_up);
     }
     if (info)
-        for (const SensorNeed& need : info->sensors)
+        for (const algorithm::SensorNeed& need : info->sensors)
             hello.consumes.push_back(need.kind);
     out.write(encode_hello(hello));
     out.flush();
-    if (!version_error.empty()) throw cli::UsageError(version_error);
+    if (!version_error.empty()) throw UsageError(version_error);
     if (!refusal.empty()) {
         write_refusal(out, refusal);
-        throw cli::UsageError(refusal);
+        throw UsageError(refusal);
     }
     stream::SensorInfo estimate;
     estimate.id = kAdapterEstimateId;
@@ -134,7 +135,7 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
         try {
             fifo.emplace(request);
         } catch (const std::exception& e) {
-            throw cli::Failure(std::string("the FIFO channel: ") + e.what(), kCannotStart);
+            throw Failure(std::string("the FIFO channel: ") + e.what(), kCannotStart);
         }
         watch.idle();
         fifo->confirm(hello, estimate);
@@ -174,18 +175,18 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
             output.flush();
         }
         if (!begun) begin();
-        for (const FinalPose& p : runner->finish())
+        for (const algorithm::FinalPose& p : runner->finish())
             output.write(stream::RecordType::EstimatedPose, {kAdapterEstimateId, p.frame_id, p.stamp_ns},
                          stream::encode(stream::PoseRecord{p.pose, stream::kPoseFinal}));
     } catch (const AlgorithmFailure& e) {
         write_refusal(output, e.what());
-        throw cli::Failure(e.what(), kAlgorithmFailed);
+        throw Failure(e.what(), kAlgorithmFailed);
     } catch (const BadSlot& e) {
         write_refusal(output, e.what());
-        throw cli::Failure(e.what(), cli::kCorrupt);
+        throw Failure(e.what(), kCorrupt);
     }
     output.finish();
-    return cli::kOk;
+    return kOk;
 }
 
 } // namespace slamfuse::run

@@ -1,6 +1,6 @@
 #pragma once
 // The adapter side of the protocol (docs/adapter-protocol.md): serves one algorithm written against
-// run::Algorithm over a pair of file descriptors. A wrapper around an external SLAM library needs only
+// algorithm::Algorithm over a pair of file descriptors. A wrapper around an external SLAM library needs only
 // to register its algorithm and call serve() from main (tools/slam-adapter/main.cpp is the whole program).
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "run/docker.hpp"
 
-#include "cli/cli.hpp"
+#include "errors/errors.hpp"
 #include "run/process.hpp"
 #include "run/runner.hpp"
 
@@ -12,7 +12,7 @@ namespace slamfuse::run {
 namespace {
 
 [[noreturn]] void cannot(const std::string& what) {
-    throw cli::Failure(what, kCannotStart);
+    throw Failure(what, kCannotStart);
 }
 
 std::string first_line(const std::string& text) {

@@ -1,7 +1,7 @@
 #pragma once
 // Running an adapter inside a container: `docker exec -i` into a running one, or one created from an
 // image for the run (`docker run -d --network none`, the given folders bind-mounted) and removed after it.
-// Every docker problem becomes one clear cli::Failure(kCannotStart).
+// Every docker problem becomes one clear Failure(kCannotStart).
 #include <string>
 #include <vector>
 

@@ -41,7 +41,7 @@ class Driver {
         if (runner_) {
             try {
                 if (!begun_) begin(); // no record of a consumed kind came: a required sensor is missing
-                for (const FinalPose& p : runner_->finish()) {
+                for (const algorithm::FinalPose& p : runner_->finish()) {
                     write_pose({estimate_id(), p.frame_id, p.stamp_ns}, p.pose, stream::kPoseFinal);
                     ++summary_.final_poses;
                 }

@@ -9,13 +9,13 @@ namespace {
 
 class LocalRunner final : public Runner {
   public:
-    LocalRunner(const AlgorithmInfo& info, const Params& params)
+    LocalRunner(const algorithm::AlgorithmInfo& info, const algorithm::ParamValues& params)
         : info_(info), algorithm_(info.make(params)) {}
     const std::string& name() const override { return info_.name; }
-    bool consumes(stream::SensorKind kind) const override { return run::consumes(info_, kind); }
+    bool consumes(stream::SensorKind kind) const override { return algorithm::consumes(info_, kind); }
 
     void begin(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
-        for (const SensorNeed& need : info_.sensors) {
+        for (const algorithm::SensorNeed& need : info_.sensors) {
             const bool present = std::any_of(sensors.begin(), sensors.end(),
                                              [&](const auto& s) { return s.second.kind == need.kind; });
             if (need.required && !present)
@@ -37,8 +37,8 @@ class LocalRunner final : public Runner {
         return step;
     }
 
-    std::vector<FinalPose> finish() override {
-        std::vector<FinalPose> poses;
+    std::vector<algorithm::FinalPose> finish() override {
+        std::vector<algorithm::FinalPose> poses;
         guard([&] { poses = algorithm_->finish(); });
         return poses;
     }
@@ -52,13 +52,14 @@ class LocalRunner final : public Runner {
         }
     }
 
-    const AlgorithmInfo& info_;
-    std::unique_ptr<Algorithm> algorithm_;
+    const algorithm::AlgorithmInfo& info_;
+    std::unique_ptr<algorithm::Algorithm> algorithm_;
 };
 
 } // namespace
 
-std::unique_ptr<Runner> make_local_runner(const AlgorithmInfo& info, const Params& params) {
+std::unique_ptr<Runner> make_local_runner(const algorithm::AlgorithmInfo& info,
+                                          const algorithm::ParamValues& params) {
     return std::make_unique<LocalRunner>(info, params);
 }
 

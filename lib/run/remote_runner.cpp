@@ -1,6 +1,6 @@
 #include "run/remote_runner.hpp"
 
-#include "cli/cli.hpp"
+#include "errors/errors.hpp"
 #include "run/clock.hpp"
 #include "run/fifo.hpp"
 #include "run/process.hpp"
@@ -120,14 +120,14 @@ class RemoteRunner final : public Runner {
         }
     }
 
-    std::vector<FinalPose> finish() override {
+    std::vector<algorithm::FinalPose> finish() override {
         frame_ = stream::kNoFrame;
         arm();
         send([&] { out_->finish(); });
         fifo_writer_.reset();
         down_fd_.reset(); // the adapter has the whole stream; then stdin closes, as in pipe mode
         child_.close_stdin();
-        std::vector<FinalPose> poses;
+        std::vector<algorithm::FinalPose> poses;
         while (const std::optional<Message> m = next()) {
             if (m->header.type == static_cast<std::uint32_t>(stream::RecordType::EstimatedPose)) {
                 const auto pose = m->decode<stream::PoseRecord>();
@@ -164,12 +164,12 @@ class RemoteRunner final : public Runner {
             std::string why = inbox_.error.empty() ? "it " + child_.describe_exit() : inbox_.error;
             if (timed_out_) why = "it did not answer within 60 s";
             if (!last_error_.empty()) why = last_error_;
-            throw cli::Failure("adapter " + options_.label + " did not start: " + why, kCannotStart);
+            throw Failure("adapter " + options_.label + " did not start: " + why, kCannotStart);
         }
         try {
             hello_ = decode_hello(first->decode<stream::StreamInfo>());
         } catch (const std::exception& e) {
-            throw cli::Failure(std::string("adapter ") + options_.label + ": " + e.what(), kCannotStart);
+            throw Failure(std::string("adapter ") + options_.label + ": " + e.what(), kCannotStart);
         }
         settle_shm();
         // Then its estimate sensor (ready), or an error event (it refused the algorithm or parameters).
@@ -180,9 +180,9 @@ class RemoteRunner final : public Runner {
             if (hello_.fifo) open_fifo_channel();
             return;
         }
-        if (!last_error_.empty()) throw cli::Failure(last_error_, cli::kUsage);
-        throw cli::Failure("adapter " + options_.label + " did not start: it " + child_.describe_exit(),
-                           kCannotStart);
+        if (!last_error_.empty()) throw Failure(last_error_, kUsage);
+        throw Failure("adapter " + options_.label + " did not start: it " + child_.describe_exit(),
+                      kCannotStart);
     }
 
   private:
@@ -191,16 +191,15 @@ class RemoteRunner final : public Runner {
         const ShmOptions& o = options_.shm;
         if (o.transport == Transport::Pipe || o.host_dir.empty()) {
             if (o.transport == Transport::Shm)
-                throw cli::Failure("--transport shm needs a shared folder (--shm-dir)", cli::kUsage);
+                throw Failure("--transport shm needs a shared folder (--shm-dir)", kUsage);
             return;
         }
         try {
             ring_.emplace(o.host_dir, o.config);
         } catch (const std::exception& e) {
             if (o.transport == Transport::Shm)
-                throw cli::Failure(std::string("cannot use shared memory: ") + e.what(), kCannotStart);
-            if (o.note_fallback)
-                std::fprintf(stderr, "slam-run: note: payloads go through the pipe (%s)\n", e.what());
+                throw Failure(std::string("cannot use shared memory: ") + e.what(), kCannotStart);
+            if (o.note) o.note(std::string("payloads go through the pipe (") + e.what() + ")");
             return;
         }
         const std::string adapter_dir = o.adapter_dir.empty() ? o.host_dir : o.adapter_dir;
@@ -211,7 +210,7 @@ class RemoteRunner final : public Runner {
             for (const char* end : {".down", ".up"})
                 make_fifo(o.host_dir + "/" + ring_->file_name() + end);
         } catch (const std::exception& e) {
-            if (o.note_fallback) std::fprintf(stderr, "slam-run: note: no FIFO channel (%s)\n", e.what());
+            if (o.note) o.note(std::string("no FIFO channel (") + e.what() + ")");
             return;
         }
         std::lock_guard lock(inbox_.mutex);
@@ -233,7 +232,7 @@ class RemoteRunner final : public Runner {
         try {
             down_fd_.emplace(open_fifo_for_writing_when_read(fifo_down_, std::chrono::seconds(60), gone));
         } catch (const std::exception& e) {
-            throw cli::Failure("adapter " + options_.label + " did not start: " + e.what(), kCannotStart);
+            throw Failure("adapter " + options_.label + " did not start: " + e.what(), kCannotStart);
         }
         fifo_writer_.emplace(down_fd_->fd, stream::WriterOptions{.payload_crc = false});
         out_ = &*fifo_writer_;
@@ -258,8 +257,8 @@ class RemoteRunner final : public Runner {
             confirmation->header.type == static_cast<std::uint32_t>(stream::RecordType::StreamInfo))
             return;
         const std::string why = gone() ? "it " + child_.describe_exit() : std::string("no answer in 60 s");
-        throw cli::Failure("adapter " + options_.label + " did not confirm the FIFO channel: " + why,
-                           kCannotStart);
+        throw Failure("adapter " + options_.label + " did not confirm the FIFO channel: " + why,
+                      kCannotStart);
     }
 
     /// After the hello: the file's name goes (the adapter has mapped it or will never), and without the
@@ -272,11 +271,8 @@ class RemoteRunner final : public Runner {
         const std::string why =
             hello_.shm_error.empty() ? "it does not offer shared memory" : hello_.shm_error;
         if (options_.shm.transport == Transport::Shm)
-            throw cli::Failure("adapter " + options_.label + " cannot use shared memory: " + why,
-                               kCannotStart);
-        if (options_.shm.note_fallback)
-            std::fprintf(stderr, "slam-run: note: payloads go through the pipe (the adapter: %s)\n",
-                         why.c_str());
+            throw Failure("adapter " + options_.label + " cannot use shared memory: " + why, kCannotStart);
+        if (options_.shm.note) options_.shm.note("payloads go through the pipe (the adapter: " + why + ")");
     }
 
     template <class F> void send(F&& f) {
@@ -416,7 +412,7 @@ std::unique_ptr<Runner> make_remote_runner(const RemoteOptions& options) {
         runner->handshake();
         return runner;
     } catch (const std::system_error& e) {
-        throw cli::Failure("adapter " + options.label + " cannot run: " + e.what(), kCannotStart);
+        throw Failure("adapter " + options.label + " cannot run: " + e.what(), kCannotStart);
     }
 }
 

@@ -6,6 +6,7 @@
 #include "run/runner.hpp"
 #include "run/shm.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,8 +21,8 @@ struct ShmOptions {
     Transport transport = Transport::Auto;
     std::string host_dir;    // where slam-run creates the file; empty: no shared memory
     std::string adapter_dir; // the same folder as the adapter sees it (inside a container); empty: host_dir
-    bool note_fallback = false; // say on stderr when Auto falls back to the pipe
-    bool fifo = true;           // offer the FIFO channel beside the shared memory
+    std::function<void(const std::string&)> note; // told when Auto falls back to the pipe; empty: silent
+    bool fifo = true;                             // offer the FIFO channel beside the shared memory
     ShmConfig config;
 };
 
@@ -34,7 +35,7 @@ struct RemoteOptions {
     ShmOptions shm;
 };
 
-/// Starts the adapter and completes the handshake. Throws cli::Failure(kCannotStart) with a clear
+/// Starts the adapter and completes the handshake. Throws Failure(kCannotStart) with a clear
 /// message when the program cannot run, is not an adapter, or speaks another protocol version.
 std::unique_ptr<Runner> make_remote_runner(const RemoteOptions& options);
 

@@ -1,8 +1,8 @@
 #pragma once
 // One running instance of an algorithm as slam-run drives it: in this process, or behind the adapter
 // protocol in a child process (local or `docker exec`). Timing is measured around the algorithm alone.
-#include "run/algorithm.hpp"
-#include "run/registry.hpp"
+#include "algorithm/algorithm.hpp"
+#include "algorithm/registry.hpp"
 
 #include <functional>
 #include <memory>
@@ -25,7 +25,7 @@ class AlgorithmFailure : public std::runtime_error {
 
 /// The algorithm's answer for one record, with what it cost.
 struct Step {
-    Output output;
+    algorithm::Output output;
     stream::Timing timing; // wall/cpu of the algorithm's processing; transport of moving it there and back
 };
 
@@ -38,19 +38,14 @@ class Runner {
     /// Before the first record: the stream's sensors of consumed kinds.
     virtual void begin(const std::map<std::uint16_t, stream::SensorInfo>& sensors) = 0;
     virtual Step process(const stream::Record& record) = 0;
-    virtual std::vector<FinalPose> finish() = 0;
+    virtual std::vector<algorithm::FinalPose> finish() = 0;
 };
 
 /// Makes a fresh instance (again after a failure, with --restart-on-failure).
 using RunnerFactory = std::function<std::unique_ptr<Runner>()>;
 
 /// A built-in algorithm in this process; failures are exceptions thrown by the algorithm.
-std::unique_ptr<Runner> make_local_runner(const AlgorithmInfo& info, const Params& params);
+std::unique_ptr<Runner> make_local_runner(const algorithm::AlgorithmInfo& info,
+                                          const algorithm::ParamValues& params);
 
-} // namespace slamfuse::run
-
-namespace slamfuse::run {
-/// slam-run's own exit codes beyond the shared ones (docs/adapter-protocol.md, README).
-inline constexpr int kAlgorithmFailed = 4; // crashed, hung or threw; the output stream is still complete
-inline constexpr int kCannotStart = 5;     // adapter, container, image or docker daemon unusable
 } // namespace slamfuse::run

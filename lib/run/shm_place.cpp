@@ -1,6 +1,6 @@
 #include "run/shm_place.hpp"
 
-#include "cli/cli.hpp"
+#include "errors/errors.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -16,8 +16,7 @@ ShmPlace parse_shm_place(const std::string& text) {
     ShmPlace place{text.substr(0, colon), colon == std::string::npos ? "" : text.substr(colon + 1)};
     if (place.host_dir.empty() || place.host_dir[0] != '/' ||
         (colon != std::string::npos && (place.adapter_dir.empty() || place.adapter_dir[0] != '/')))
-        throw cli::UsageError("--shm-dir: expected HOST_DIR[:ADAPTER_DIR], absolute paths, got '" + text +
-                              "'");
+        throw UsageError("--shm-dir: expected HOST_DIR[:ADAPTER_DIR], absolute paths, got '" + text + "'");
     return place;
 }
 

@@ -10,7 +10,7 @@ struct ShmPlace {
     std::string adapter_dir; // empty: host_dir
 };
 
-/// "HOST[:INSIDE]" (both absolute). Throws cli::UsageError.
+/// "HOST[:INSIDE]" (both absolute). Throws UsageError.
 ShmPlace parse_shm_place(const std::string& text);
 
 /// The folder for --exec when none is given: /dev/shm when it is a writable folder, else empty.

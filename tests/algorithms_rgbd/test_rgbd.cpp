@@ -261,7 +261,7 @@ TEST_CASE("bad parameters are usage errors") {
     rewrite(teddy_stream(), first, 2, keep);
     const Run a = sh(bin("slam-run") + " rgbd-odometry --param method=sift < '" + first + "' > /dev/null");
     CHECK(a.exit_code == 2);
-    CHECK(a.err.find("method must be rgbd, icp, fast-icp or rgbd-icp") != std::string::npos);
+    CHECK(a.err.find("method = 'sift' is not one of rgbd, icp, fast-icp, rgbd-icp") != std::string::npos);
     const Run b = sh(bin("slam-run") + " kinfu --param trunc_dist=0.001 < '" + first + "' > /dev/null");
     CHECK(b.exit_code == 2);
     CHECK(b.err.find("trunc_dist must be at least two voxels") != std::string::npos);

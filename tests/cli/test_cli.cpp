@@ -12,10 +12,10 @@ using namespace slamfuse;
 TEST_CASE("every kind of error maps to its documented exit code") {
     CHECK(cli::run("t", [] { return 0; }) == 0);
     CHECK(cli::run("t", [] { return 5; }) == 5);
-    CHECK(cli::run("t", []() -> int { throw cli::UsageError("bad flag"); }) == 2);
+    CHECK(cli::run("t", []() -> int { throw UsageError("bad flag"); }) == 2);
     CHECK(cli::run("t", []() -> int { throw stream::StreamError("truncated", 128); }) == 3);
-    CHECK(cli::run("t", []() -> int { throw cli::Failure("no such dataset"); }) == 1);
-    CHECK(cli::run("t", []() -> int { throw cli::Failure("crashed", 4); }) == 4);
+    CHECK(cli::run("t", []() -> int { throw Failure("no such dataset"); }) == 1);
+    CHECK(cli::run("t", []() -> int { throw Failure("crashed", 4); }) == 4);
     CHECK(cli::run("t", []() -> int { throw std::runtime_error("anything"); }) == 1);
     CHECK(cli::run("t", []() -> int { throw stream::BrokenPipe(); }) == 0);
     CHECK(cli::tool_name() == "t");
@@ -24,8 +24,8 @@ TEST_CASE("every kind of error maps to its documented exit code") {
 TEST_CASE("inputs and outputs: '-' is the standard stream, files are opened, missing files are failures") {
     CHECK(cli::open_input("-", true) == STDIN_FILENO);
     CHECK(cli::open_output("-", true) == STDOUT_FILENO);
-    CHECK_THROWS_AS(cli::open_input("/nonexistent/stream.slf", false), cli::Failure);
-    CHECK_THROWS_AS(cli::open_output("/nonexistent/dir/out.slf", false), cli::Failure);
+    CHECK_THROWS_AS(cli::open_input("/nonexistent/stream.slf", false), Failure);
+    CHECK_THROWS_AS(cli::open_output("/nonexistent/dir/out.slf", false), Failure);
     const std::string path = test::temp_dir() + "/out.slf";
     const int fd = cli::open_output(path, false);
     CHECK(fd > 2);

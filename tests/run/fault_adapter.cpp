@@ -4,10 +4,10 @@
 // image is its payload's FNV-1a hash (t = low 32 bits, high 32 bits, size): what the adapter was handed.
 // `--speak-version N` answers the handshake with another protocol version; `--not-a-stream` answers with
 // text.
+#include "algorithm/registry.hpp"
 #include "cli/cli.hpp"
 #include "run/adapter.hpp"
 #include "run/protocol.hpp"
-#include "run/registry.hpp"
 #include "stream/writer.hpp"
 
 #include <csignal>
@@ -21,11 +21,11 @@ using namespace slamfuse;
 
 namespace {
 
-class Fault final : public run::Algorithm {
+class Fault final : public algorithm::Algorithm {
   public:
     Fault(std::string mode, long long at) : mode_(std::move(mode)), at_(static_cast<std::uint64_t>(at)) {}
     void init(const std::map<std::uint16_t, stream::SensorInfo>&) override {}
-    run::Output process(const stream::Record& record) override {
+    algorithm::Output process(const stream::Record& record) override {
         if (record.header.frame_id == at_) {
             if (mode_ == "segv") {
                 std::signal(SIGSEGV, SIG_DFL); // a real crash, also under a sanitizer's handler
@@ -46,19 +46,27 @@ class Fault final : public run::Algorithm {
     std::uint64_t at_;
 };
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "fault",
-    .summary = "gt that fails on purpose",
-    .sensors = {{stream::SensorKind::GroundTruth, true, "ground truth"},
-                {stream::SensorKind::Camera, false, "images, unused"}},
-    .params = {{"mode", "none", "segv, exit, hang or throw"}, {"at", "2", "frame to fail at"}},
-    .make = [](const run::Params& p) { return std::make_unique<Fault>(p.text("mode"), p.integer("at")); },
-});
+struct FaultConfig {
+    std::string mode = "none";
+    int at = 2;
+};
 
-class Digest final : public run::Algorithm {
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<FaultConfig>(
+    "fault", "gt that fails on purpose",
+    {{stream::SensorKind::GroundTruth, true, "ground truth"},
+     {stream::SensorKind::Camera, false, "images, unused"}},
+    algorithm::ParamTable<FaultConfig>()
+        .choice<std::string>(
+            "mode", &FaultConfig::mode,
+            {{"none", "none"}, {"segv", "segv"}, {"exit", "exit"}, {"hang", "hang"}, {"throw", "throw"}},
+            "segv, exit, hang or throw")
+        .integer("at", &FaultConfig::at, algorithm::at_least(0), "frame to fail at"),
+    [](const FaultConfig& c) { return std::make_unique<Fault>(c.mode, c.at); }));
+
+class Digest final : public algorithm::Algorithm {
   public:
     void init(const std::map<std::uint16_t, stream::SensorInfo>&) override {}
-    run::Output process(const stream::Record& record) override {
+    algorithm::Output process(const stream::Record& record) override {
         std::uint64_t h = 14695981039346656037ull; // FNV-1a 64
         for (std::byte b : record.payload)
             h = (h ^ static_cast<std::uint64_t>(b)) * 1099511628211ull;
@@ -68,12 +76,12 @@ class Digest final : public run::Algorithm {
     }
 };
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::AlgorithmInfo{
     .name = "digest",
     .summary = "the hash of every image it is handed",
     .sensors = {{stream::SensorKind::Camera, true, "images"}},
     .params = {},
-    .make = [](const run::Params&) { return std::make_unique<Digest>(); },
+    .make = [](const algorithm::ParamValues&) { return std::make_unique<Digest>(); },
 });
 
 } // namespace

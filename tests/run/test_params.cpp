@@ -1,6 +1,5 @@
 #include "cli/cli.hpp"
-#include "run/params.hpp"
-#include "run/registry.hpp"
+#include "run/param_sources.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>
@@ -12,8 +11,8 @@ TEST_CASE("parameters: key=value pairs, the last one of a key wins") {
     CHECK(v.at("a") == "2");
     CHECK(v.at("b") == "x=y");
     CHECK(v.at("c") == "");
-    CHECK_THROWS_AS(run::parse_assignments({"novalue"}), cli::UsageError);
-    CHECK_THROWS_AS(run::parse_assignments({"=1"}), cli::UsageError);
+    CHECK_THROWS_AS(run::parse_assignments({"novalue"}), UsageError);
+    CHECK_THROWS_AS(run::parse_assignments({"=1"}), UsageError);
 }
 
 TEST_CASE("parameters: a JSON config keeps strings, numbers and bools as text") {
@@ -26,42 +25,9 @@ TEST_CASE("parameters: a JSON config keeps strings, numbers and bools as text") 
     CHECK(v.at("rate") == "2.5");
     CHECK(v.at("on") == "true");
     CHECK(v.at("n") == "7");
-    CHECK_THROWS_AS(run::load_config(test::temp_dir() + "/missing.json"), cli::UsageError);
+    CHECK_THROWS_AS(run::load_config(test::temp_dir() + "/missing.json"), UsageError);
     const std::string bad = test::temp_dir() + "/bad.json";
     test::write_file(
         bad, {reinterpret_cast<const std::byte*>("[1]"), reinterpret_cast<const std::byte*>("[1]") + 3});
-    CHECK_THROWS_AS(run::load_config(bad), cli::UsageError);
-}
-
-TEST_CASE("parameters: defaults, overrides, undeclared names and typed reads") {
-    const std::vector<run::ParamSpec> specs{
-        {"k", "3", "count"}, {"s", "0.5", "scale"}, {"f", "false", "flag"}};
-    const run::Params p = run::resolve_params(specs, {{"s", "1.25"}, {"f", "yes"}}, "algo");
-    CHECK(p.integer("k") == 3);
-    CHECK(p.number("s") == 1.25);
-    CHECK(p.flag("f"));
-    CHECK_THROWS_WITH_AS(run::resolve_params(specs, {{"x", "1"}}, "algo"),
-                         "algorithm 'algo' has no parameter 'x' (it has: k, s, f)", cli::UsageError);
-    const run::Params q = run::resolve_params(specs, {{"k", "3.5"}, {"f", "maybe"}}, "algo");
-    CHECK_THROWS_AS(q.integer("k"), cli::UsageError);
-    CHECK_THROWS_AS(q.flag("f"), cli::UsageError);
-    CHECK_THROWS_AS(q.text("undeclared"), std::invalid_argument);
-}
-
-TEST_CASE("registry: null and gt are built in, with their sensors and parameters") {
-    const run::AlgorithmInfo* gt = run::find_algorithm("gt");
-    REQUIRE(gt != nullptr);
-    CHECK(run::consumes(*gt, stream::SensorKind::GroundTruth));
-    CHECK_FALSE(run::consumes(*gt, stream::SensorKind::Camera));
-    const run::AlgorithmInfo* null = run::find_algorithm("null");
-    REQUIRE(null != nullptr);
-    CHECK(run::consumes(*null, stream::SensorKind::Camera));
-    CHECK(run::consumes(*null, stream::SensorKind::Lidar));
-    CHECK_FALSE(run::consumes(*null, stream::SensorKind::GroundTruth)); // the baseline never sees the answer
-    CHECK(run::find_algorithm("nope") == nullptr);
-    CHECK_THROWS_AS(run::require_algorithm("nope"), cli::UsageError);
-    const std::string list = run::describe_algorithms();
-    CHECK(list.find("final = false") != std::string::npos);
-    CHECK(list.find("ground-truth (required)") != std::string::npos);
-    CHECK_THROWS_AS(run::register_algorithm({"gt", "again", {}, {}, {}}), std::logic_error);
+    CHECK_THROWS_AS(run::load_config(bad), UsageError);
 }

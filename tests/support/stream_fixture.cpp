@@ -62,6 +62,6 @@ int main(int argc, char** argv) {
                         static_cast<unsigned long long>(payload),
                         static_cast<unsigned long long>(r.good_bytes()), seconds);
         }
-        return cli::kOk;
+        return kOk;
     });
 }

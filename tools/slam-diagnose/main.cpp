@@ -71,20 +71,20 @@ int main(int argc, char** argv) {
         app.add_option("--gnuplot", o.gnuplot, "the gnuplot program")->capture_default_str();
         int code = 0;
         if (!cli::parse(app, argc, argv, code)) return code;
-        if (!csv.empty() && io.input != "-") throw cli::UsageError("give either --csv or -i, not both");
-        if (c.max_lag < 0) throw cli::UsageError("--max-lag must be >= 0");
-        if (load.thumbnail_width < 8) throw cli::UsageError("--thumb-width must be at least 8");
+        if (!csv.empty() && io.input != "-") throw UsageError("give either --csv or -i, not both");
+        if (c.max_lag < 0) throw UsageError("--max-lag must be >= 0");
+        if (load.thumbnail_width < 8) throw UsageError("--thumb-width must be at least 8");
         if (o.align != "se3" && o.align != "sim3" && o.align != "none")
-            throw cli::UsageError("--align must be se3, sim3 or none");
+            throw UsageError("--align must be se3, sim3 or none");
         for (const auto* t : {&c.ape, &c.rpe, &c.time_s, &c.jump})
-            if (*t && !(**t >= 0)) throw cli::UsageError("thresholds must be >= 0");
+            if (*t && !(**t >= 0)) throw UsageError("thresholds must be >= 0");
 
         diagnose::RunData run;
         if (!csv.empty()) {
             try {
                 run = diagnose::load_csv(csv);
             } catch (const std::runtime_error& e) {
-                throw cli::Failure(e.what());
+                throw Failure(e.what());
             }
         } else {
             stream::Reader reader(cli::open_input(io.input, io.force));
@@ -98,16 +98,16 @@ int main(int argc, char** argv) {
         try {
             written = diagnose::write_outputs(dir, run, d, c, o);
         } catch (const std::runtime_error& e) {
-            throw cli::Failure(e.what());
+            throw Failure(e.what());
         }
         for (const auto& w : written.warnings)
             cli::warn(w);
         print_summary(run, d, dir);
         if (!run.fault.empty())
-            throw cli::Failure("input stream: " + run.fault + " (the diagnosis covers the frames before it)",
-                               cli::kCorrupt);
+            throw Failure("input stream: " + run.fault + " (the diagnosis covers the frames before it)",
+                               kCorrupt);
         if (run.frames.empty())
-            throw cli::Failure("the input holds no frames to diagnose (the report says what is missing)");
-        return cli::kOk;
+            throw Failure("the input holds no frames to diagnose (the report says what is missing)");
+        return kOk;
     });
 }

@@ -34,7 +34,7 @@ geometry::Trajectory read(const std::string& path, const std::string& format, co
         bag::BagSpec spec;
         if (bag::parse_bag_spec(path, spec)) return bag::read_bag_trajectory(spec);
     } catch (const bag::BagError& e) {
-        throw cli::Failure(e.what());
+        throw Failure(e.what());
     }
     geometry::ReadOptions o;
     o.format = geometry::trajectory_format_from_string(format);
@@ -43,7 +43,7 @@ geometry::Trajectory read(const std::string& path, const std::string& format, co
     try {
         return geometry::read_trajectory(path, o);
     } catch (const geometry::TrajectoryError& e) {
-        throw cli::Failure(e.what());
+        throw Failure(e.what());
     }
 }
 
@@ -54,17 +54,17 @@ eval::StreamEvalConfig config_of(const Options& o) {
         const bool file = !o.gt.empty() || !o.est.empty();
         const std::string method = o.associate != "auto" ? o.associate : file ? "nearest" : "frame";
         if (file && method == "frame")
-            throw cli::UsageError("--associate frame needs stream mode (no --gt/--est)");
+            throw UsageError("--associate frame needs stream mode (no --gt/--est)");
         c.trajectory.associate = {eval::association_from_string(method), o.max_dt};
         c.trajectory.align = {eval::alignment_from_string(o.align), o.align_first};
         c.trajectory.rpe.delta = o.rpe_delta;
         c.trajectory.rpe.unit = eval::delta_unit_from_string(o.rpe_unit);
     } catch (const std::invalid_argument& e) {
-        throw cli::UsageError(e.what());
+        throw UsageError(e.what());
     }
-    if (!(o.max_dt >= 0)) throw cli::UsageError("--max-dt must be >= 0");
-    if (!(o.rpe_delta > 0)) throw cli::UsageError("--rpe-delta must be > 0");
-    if (o.align_first == 0 || o.align_first < -1) throw cli::UsageError("--align-first must be >= 1");
+    if (!(o.max_dt >= 0)) throw UsageError("--max-dt must be >= 0");
+    if (!(o.rpe_delta > 0)) throw UsageError("--rpe-delta must be > 0");
+    if (o.align_first == 0 || o.align_first < -1) throw UsageError("--align-first must be >= 1");
     c.trajectory.rpe.all_pairs = o.all_pairs;
     c.trajectory.kitti = o.kitti;
     c.failure = {o.fail_ape, o.fail_rpe, o.fail_stuck, o.fail_time, !o.no_fail_events};
@@ -83,9 +83,9 @@ eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
     try {
         s.trajectory = eval::evaluate_trajectory(gt, est, c.trajectory);
     } catch (const std::invalid_argument& e) {
-        throw cli::UsageError(e.what());
+        throw UsageError(e.what());
     } catch (const std::runtime_error& e) {
-        throw cli::Failure(e.what());
+        throw Failure(e.what());
     }
     for (auto& w : s.trajectory->warnings)
         s.warnings.push_back(w);
@@ -106,11 +106,11 @@ eval::Summary stream_mode(const Options& o, const eval::StreamEvalConfig& c, con
     try {
         return eval::evaluate_stream(reader, c, output.get());
     } catch (const std::invalid_argument& e) {
-        throw cli::UsageError(e.what());
+        throw UsageError(e.what());
     } catch (const stream::StreamError&) {
         throw;
     } catch (const std::runtime_error& e) {
-        throw cli::Failure(e.what());
+        throw Failure(e.what());
     }
 }
 
@@ -165,8 +165,8 @@ int main(int argc, char** argv) {
         if (!cli::parse(app, argc, argv, code)) return code;
         const bool file = !o.gt.empty() || !o.est.empty();
         if (file && (o.gt.empty() || o.est.empty()))
-            throw cli::UsageError("file mode needs both --gt and --est");
-        if (file && !o.emit.empty()) throw cli::UsageError("--emit-stream needs stream mode (no --gt/--est)");
+            throw UsageError("file mode needs both --gt and --est");
+        if (file && !o.emit.empty()) throw UsageError("--emit-stream needs stream mode (no --gt/--est)");
         const eval::StreamEvalConfig config = config_of(o);
 
         const eval::Summary summary = file ? file_mode(o, config) : stream_mode(o, config, io, argc, argv);
@@ -176,14 +176,14 @@ int main(int argc, char** argv) {
             try {
                 eval::write_frames_csv(o.per_frame, summary.frames);
             } catch (const std::runtime_error& e) {
-                throw cli::Failure(e.what());
+                throw Failure(e.what());
             }
         }
         const std::string text = o.json ? eval::to_json(summary) : eval::to_table(summary);
         std::FILE* out = o.emit == "-" ? stderr : stdout;
         std::fputs(text.c_str(), out);
         std::fflush(out);
-        if (o.check && summary.failure.failed) return cli::kFailure;
-        return cli::kOk;
+        if (o.check && summary.failure.failed) return kFailure;
+        return kOk;
     });
 }

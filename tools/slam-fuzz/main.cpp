@@ -58,7 +58,7 @@ int fuzz_stream(const fuzz::Config& config, const cli::StreamOptions& io, bool e
     if (index || explain) fuzzer.bind_all(sensors);
     if (explain) {
         std::fputs(fuzzer.explain(sensors).c_str(), stdout);
-        return cli::kOk;
+        return kOk;
     }
 
     stream::Writer writer(cli::open_output(io.output, io.force));
@@ -68,7 +68,7 @@ int fuzz_stream(const fuzz::Config& config, const cli::StreamOptions& io, bool e
     out.finish();
     for (const auto& name : fuzzer.unmatched_sensor_names(reader.sensors()))
         cli::warn("no sensor named \"" + name + "\" in the stream; its rules did nothing");
-    return cli::kOk;
+    return kOk;
 }
 
 } // namespace
@@ -95,19 +95,19 @@ int main(int argc, char** argv) {
         if (!cli::parse(app, argc, argv, code)) return code;
         if (schema) {
             std::fputs(fuzz::json_schema().c_str(), stdout);
-            return cli::kOk;
+            return kOk;
         }
         if (list) {
             list_perturbations();
-            return cli::kOk;
+            return kOk;
         }
-        if (config_path.empty()) throw cli::UsageError("--config is required (see --help)");
+        if (config_path.empty()) throw UsageError("--config is required (see --help)");
         if (threads > 0) cv::setNumThreads(threads);
         try {
             const fuzz::Config config = fuzz::load_config(config_path);
             return fuzz_stream(config, io, explain, argc, argv);
         } catch (const fuzz::ConfigError& e) {
-            throw cli::UsageError(std::string("config ") + e.what());
+            throw UsageError(std::string("config ") + e.what());
         }
     });
 }

@@ -3,7 +3,7 @@
 #include "cli/options.hpp"
 #include "run/docker.hpp"
 #include "run/drive.hpp"
-#include "run/params.hpp"
+#include "run/param_sources.hpp"
 #include "run/process.hpp"
 #include "run/remote_runner.hpp"
 #include "run/shm_place.hpp"
@@ -19,6 +19,7 @@ namespace {
 struct Options {
     std::string algorithm;
     bool list = false;
+    std::string list_format = "text";
     std::vector<std::string> params;
     std::string config;
     std::string exec, container, image;
@@ -47,27 +48,25 @@ run::ShmOptions shm_options(const Options& o) {
         const run::ShmPlace place = run::parse_shm_place(o.shm_dir);
         shm.host_dir = place.host_dir;
         shm.adapter_dir = place.adapter_dir;
-        shm.note_fallback = true;
+        shm.note = cli::note;
     } else if (o.container.empty() && o.image.empty()) {
         shm.host_dir = run::default_shm_dir();
     }
     if (shm.transport == run::Transport::Shm && shm.host_dir.empty() && o.image.empty())
-        throw cli::UsageError(
-            "--transport shm needs a shared folder: give --shm-dir HOST_DIR[:CONTAINER_DIR]");
+        throw UsageError("--transport shm needs a shared folder: give --shm-dir HOST_DIR[:CONTAINER_DIR]");
     return shm;
 }
 
 int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& io) {
     if (o.list) {
-        std::fputs(run::describe_algorithms().c_str(), stdout);
-        return cli::kOk;
+        std::fputs(algorithm::describe_list(algorithm::algorithms(), o.list_format).c_str(), stdout);
+        return kOk;
     }
     const bool external = !o.exec.empty() || !o.container.empty() || !o.image.empty();
-    if (o.algorithm.empty() && !external)
-        throw cli::UsageError("name an algorithm (see --list), or give --exec");
+    if (o.algorithm.empty() && !external) throw UsageError("name an algorithm (see --list), or give --exec");
     if (!o.container.empty() && !o.image.empty())
-        throw cli::UsageError("--container and --image exclude each other");
-    if (!o.mounts.empty() && o.image.empty()) throw cli::UsageError("--mount needs --image");
+        throw UsageError("--container and --image exclude each other");
+    if (!o.mounts.empty() && o.image.empty()) throw UsageError("--mount needs --image");
     std::map<std::string, std::string> given =
         o.config.empty() ? std::map<std::string, std::string>{} : run::load_config(o.config);
     for (const auto& [key, value] : run::parse_assignments(o.params))
@@ -79,17 +78,17 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     std::optional<run::TempFolder> shm_folder;  // a fresh shared folder for --image
     std::optional<run::RunContainer> container; // removed when this function ends, however it ends
     if (!external) {
-        const run::AlgorithmInfo& info = run::require_algorithm(o.algorithm);
-        const run::Params params = run::resolve_params(info.params, given, info.name);
+        const algorithm::AlgorithmInfo& info = algorithm::require_algorithm(o.algorithm);
+        const algorithm::ParamValues params = algorithm::resolve_params(info.params, given, info.name);
         make = [&info, params] { return run::make_local_runner(info, params); };
     } else {
         run::RemoteOptions remote;
         try {
             remote.command = run::split_command(o.exec.empty() ? "slam-adapter" : o.exec);
         } catch (const std::invalid_argument& e) {
-            throw cli::UsageError(std::string("--exec: ") + e.what());
+            throw UsageError(std::string("--exec: ") + e.what());
         }
-        if (remote.command.empty()) throw cli::UsageError("--exec: empty command");
+        if (remote.command.empty()) throw UsageError("--exec: empty command");
         remote.label = "'" + join(remote.command) + "'";
         remote.shm = shm_options(o);
         std::vector<std::string> mounts = o.mounts;
@@ -125,11 +124,11 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
     if (summary.failures > 0)
-        throw cli::Failure("the algorithm failed " + std::to_string(summary.failures) + " time(s) (" +
-                               std::to_string(summary.restarts) + " restart(s)); first: " +
-                               summary.first_failure + "; the output stream is complete",
-                           run::kAlgorithmFailed);
-    return cli::kOk;
+        throw Failure("the algorithm failed " + std::to_string(summary.failures) + " time(s) (" +
+                          std::to_string(summary.restarts) + " restart(s)); first: " + summary.first_failure +
+                          "; the output stream is complete",
+                      kAlgorithmFailed);
+    return kOk;
 }
 
 } // namespace
@@ -144,6 +143,8 @@ int main(int argc, char** argv) {
         app.add_option("ALGO", o.algorithm,
                        "built-in algorithm (see --list), or the one to ask an adapter for");
         app.add_flag("--list", o.list, "print every built-in algorithm with its sensors and parameters");
+        app.add_option("--list-format", o.list_format, "text, json or markdown (with --list)")
+            ->check(CLI::IsMember({"text", "json", "markdown"}));
         app.add_option("--param", o.params, "algorithm parameter KEY=VALUE (repeatable; wins over --config)");
         app.add_option("--config", o.config, "JSON object of algorithm parameters");
         app.add_option("--exec", o.exec,

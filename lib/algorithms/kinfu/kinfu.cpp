@@ -1,55 +1,53 @@
 // kinfu: dense RGB-D fusion (fusion.hpp): depth registered to a camera in, T_world_body per frame out.
+#include "algorithm/registry.hpp"
 #include "algorithms/kinfu/fusion.hpp"
-#include "cli/cli.hpp"
-#include "run/registry.hpp"
+#include "errors/errors.hpp"
 
 namespace slamfuse::algorithms {
 namespace {
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "kinfu",
-    .summary = "KinectFusion on the CPU: TSDF volume, ICP against the raycast model (OpenCV's pieces)",
-    .sensors = rgbd::rgbd_sensor_needs(),
-    .params = {{"volume_size", "3",
-                "metres, edge of the TSDF cube (centred at the first frame's median depth)"},
-               {"resolution", "128", "voxels along each edge of the cube"},
-               {"trunc_dist", "0.05", "metres, TSDF truncation distance (at least two voxels)"},
-               {"max_weight", "64", "frames a voxel averages at most"},
-               {"max_depth", "4", "metres; further depth is neither fused nor tracked"},
-               {"icp_dist", "0.1", "metres, ICP correspondence distance"},
-               {"icp_points", "0.1", "share of the pixels ICP uses per pyramid level"},
-               {"max_translation", "0.2", "metres a frame beyond which ICP's result is a failure"},
-               {"max_rotation", "20", "degrees a frame beyond which ICP's result is a failure"},
-               {"min_valid_depth", "0.10", "share of pixels with depth a frame needs"},
-               {"min_model", "0.10", "share of the view the raycast model must cover to track against"},
-               {"max_lost", "10", "consecutive lost frames after which the volume starts afresh"},
-               {"track_level", "1",
-                "raycast and ICP on the image halved this many times (0: full size, 2: quarter)"}},
-    .make =
-        [](const run::Params& p) {
-            rgbd::FusionConfig c;
-            c.volume_size = p.number("volume_size");
-            c.resolution = static_cast<int>(p.integer("resolution"));
-            c.trunc_dist = p.number("trunc_dist");
-            c.max_weight = static_cast<int>(p.integer("max_weight"));
-            c.max_depth = p.number("max_depth");
-            c.icp_dist = p.number("icp_dist");
-            c.icp_points = p.number("icp_points");
-            c.max_translation = p.number("max_translation");
-            c.max_rotation_deg = p.number("max_rotation");
-            c.min_valid_depth = p.number("min_valid_depth");
-            c.min_model = p.number("min_model");
-            c.max_lost = static_cast<int>(p.integer("max_lost"));
-            c.track_level = static_cast<int>(p.integer("track_level"));
-            try {
-                rgbd::check(c);
-            } catch (const std::invalid_argument& e) {
-                throw cli::UsageError(e.what());
-            }
-            return rgbd::make_rgbd_algorithm(
-                [c](const rgbd::RgbdCamera& camera) { return std::make_unique<rgbd::Fusion>(c, camera); });
-        },
-});
+using rgbd::FusionConfig;
+
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<FusionConfig>(
+    "kinfu", "KinectFusion on the CPU: TSDF volume, ICP against the raycast model (OpenCV's pieces)",
+    rgbd::rgbd_sensor_needs(),
+    algorithm::ParamTable<FusionConfig>()
+        .number("volume_size", &FusionConfig::volume_size, algorithm::above(0),
+                "metres, edge of the TSDF cube (centred at the first frame's median depth)")
+        .integer("resolution", &FusionConfig::resolution, algorithm::between(16, 1024),
+                 "voxels along each edge of the cube")
+        .number("trunc_dist", &FusionConfig::trunc_dist, algorithm::above(0),
+                "metres, TSDF truncation distance (at least two voxels)")
+        .integer("max_weight", &FusionConfig::max_weight, algorithm::at_least(1),
+                 "frames a voxel averages at most")
+        .number("max_depth", &FusionConfig::max_depth, algorithm::above(0),
+                "metres; further depth is neither fused nor tracked")
+        .number("icp_dist", &FusionConfig::icp_dist, algorithm::above(0),
+                "metres, ICP correspondence distance")
+        .number("icp_points", &FusionConfig::icp_points, algorithm::above_up_to(0, 1),
+                "share of the pixels ICP uses per pyramid level")
+        .number("max_translation", &FusionConfig::max_translation, algorithm::above(0),
+                "metres a frame beyond which ICP's result is a failure")
+        .number("max_rotation", &FusionConfig::max_rotation_deg, algorithm::above(0),
+                "degrees a frame beyond which ICP's result is a failure")
+        .number("min_valid_depth", &FusionConfig::min_valid_depth, algorithm::between(0, 1),
+                "share of pixels with depth a frame needs")
+        .number("min_model", &FusionConfig::min_model, algorithm::between(0, 1),
+                "share of the view the raycast model must cover to track against")
+        .integer("max_lost", &FusionConfig::max_lost, algorithm::at_least(1),
+                 "consecutive lost frames after which the volume starts afresh")
+        .integer("track_level", &FusionConfig::track_level, algorithm::between(0, 2),
+                 "raycast and ICP on the image halved this many times (0: full size, 2: quarter)")
+        .check([](const FusionConfig& c) {
+            const double voxel = c.volume_size / c.resolution;
+            if (!(c.trunc_dist >= 2 * voxel))
+                throw UsageError("kinfu: trunc_dist must be at least two voxels (" +
+                                 std::to_string(2 * voxel) + " m)");
+        }),
+    [](const FusionConfig& c) {
+        return rgbd::make_rgbd_algorithm(
+            [c](const rgbd::RgbdCamera& camera) { return std::make_unique<rgbd::Fusion>(c, camera); });
+    }));
 
 } // namespace
 } // namespace slamfuse::algorithms

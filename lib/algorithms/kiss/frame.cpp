@@ -21,10 +21,10 @@ stream::Pose to_stream(const Eigen::Isometry3d& T) {
     return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
 }
 
-class LidarAlgorithm final : public run::Algorithm {
+class LidarAlgorithm final : public algorithm::Algorithm {
   public:
-    LidarAlgorithm(OdometryFactory factory, std::string correction)
-        : factory_(std::move(factory)), correction_param_(std::move(correction)) {}
+    LidarAlgorithm(OdometryFactory factory, std::optional<double> correction)
+        : factory_(std::move(factory)), correction_param_(correction) {}
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
         if (sensors.size() != 1)
@@ -36,9 +36,9 @@ class LidarAlgorithm final : public run::Algorithm {
         odometry_ = factory_(lidar);
     }
 
-    run::Output process(const stream::Record& record) override {
+    algorithm::Output process(const stream::Record& record) override {
         const Tracked tracked = odometry_->track(read_scan(record, correction_deg_));
-        run::Output out;
+        algorithm::Output out;
         if (!tracked.pose) {
             out.events.push_back({stream::EventKind::TrackingLost, tracked.lost_reason});
             lost_ = true;
@@ -58,7 +58,7 @@ class LidarAlgorithm final : public run::Algorithm {
 
   private:
     OdometryFactory factory_;
-    std::string correction_param_;
+    std::optional<double> correction_param_; // empty: by the sensor
     double correction_deg_ = 0;
     Eigen::Isometry3d T_body_sensor_ = Eigen::Isometry3d::Identity();
     std::unique_ptr<Odometry> odometry_;
@@ -92,21 +92,15 @@ Scan read_scan(const stream::Record& record, double vertical_correction_deg) {
     return scan;
 }
 
-double vertical_correction_for(const stream::SensorInfo& lidar, const std::string& param) {
-    if (param == "auto") {
-        const auto model = lidar.extra.find("model");
-        return model != lidar.extra.end() && model->second == "Velodyne HDL-64E" ? 0.205 : 0.0;
-    }
-    std::size_t used = 0;
-    const double value = std::stod(param, &used);
-    if (used != param.size() || !std::isfinite(value) || std::abs(value) > 5)
-        throw std::invalid_argument("vertical_correction: expected auto or degrees in [-5, 5], got " + param);
-    return value;
+double vertical_correction_for(const stream::SensorInfo& lidar, std::optional<double> degrees) {
+    if (degrees) return *degrees;
+    const auto model = lidar.extra.find("model");
+    return model != lidar.extra.end() && model->second == "Velodyne HDL-64E" ? 0.205 : 0.0;
 }
 
-std::unique_ptr<run::Algorithm> make_lidar_algorithm(OdometryFactory factory,
-                                                     std::string vertical_correction) {
-    return std::make_unique<LidarAlgorithm>(std::move(factory), std::move(vertical_correction));
+std::unique_ptr<algorithm::Algorithm> make_lidar_algorithm(OdometryFactory factory,
+                                                           std::optional<double> vertical_correction_deg) {
+    return std::make_unique<LidarAlgorithm>(std::move(factory), vertical_correction_deg);
 }
 
 } // namespace slamfuse::algorithms::lidar

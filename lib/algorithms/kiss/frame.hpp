@@ -2,7 +2,7 @@
 // The LiDAR front end shared by kiss, loam and the PCL baselines: a scan as plain vectors (finite points
 // only), the odometry interface each method implements, and the slam-run Algorithm around it that converts
 // poses between the sensor and the body frame and reports lost frames as events.
-#include "run/algorithm.hpp"
+#include "algorithm/algorithm.hpp"
 
 #include <Eigen/Geometry>
 
@@ -45,13 +45,13 @@ using OdometryFactory = std::function<std::unique_ptr<Odometry>(const stream::Se
 /// HDL-64E scans: docs/algorithms-lidar.md).
 Scan read_scan(const stream::Record& record, double vertical_correction_deg);
 
-/// The correction to apply for this sensor: `param` as a number, or for "auto" 0.205 degrees when the
-/// sensor is KITTI's Velodyne HDL-64E (SensorInfo extra "model") and 0 otherwise.
-double vertical_correction_for(const stream::SensorInfo& lidar, const std::string& param);
+/// The correction to apply for this sensor: `degrees` when given, else 0.205 degrees when the sensor is
+/// KITTI's Velodyne HDL-64E (SensorInfo extra "model") and 0 otherwise.
+double vertical_correction_for(const stream::SensorInfo& lidar, std::optional<double> degrees);
 
 /// The slam-run algorithm around an Odometry: one LiDAR, poses as T_world_body with the world the body
 /// frame at the first scan, events Initialised / TrackingLost (with the reason) / Relocalised.
-std::unique_ptr<run::Algorithm> make_lidar_algorithm(OdometryFactory factory,
-                                                     std::string vertical_correction);
+std::unique_ptr<algorithm::Algorithm> make_lidar_algorithm(OdometryFactory factory,
+                                                           std::optional<double> vertical_correction_deg);
 
 } // namespace slamfuse::algorithms::lidar

@@ -1,42 +1,47 @@
 // kiss: KISS-ICP LiDAR odometry (odometry.hpp), one LiDAR in, T_world_body per scan out.
+#include "algorithm/registry.hpp"
 #include "algorithms/kiss/odometry.hpp"
-#include "cli/cli.hpp"
-#include "run/registry.hpp"
+#include "errors/errors.hpp"
 
 namespace slamfuse::algorithms {
 namespace {
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "kiss",
-    .summary = "KISS-ICP LiDAR odometry: point-to-point ICP on a voxel map with an adaptive threshold",
-    .sensors = {{stream::SensorKind::Lidar, true, "one LiDAR (per-point times enable deskewing)"}},
-    .params = {{"max_range", "100", "metres; the one real parameter (map voxel = max_range / 100)"},
-               {"min_range", "0", "metres; closer points are dropped (also the sensor's own min_range)"},
-               {"deskew", "true", "motion-compensate scans that carry per-point times"},
-               {"deskew_passes", "1", "deskew and register again with the registered step's velocity"},
-               {"vertical_correction", "auto",
-                "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0"}},
-    .make =
-        [](const run::Params& p) {
-            lidar::KissConfig config;
-            config.max_range = p.number("max_range");
-            config.min_range = p.number("min_range");
-            config.deskew = p.flag("deskew");
-            config.deskew_passes = static_cast<int>(p.integer("deskew_passes"));
-            if (config.deskew_passes < 0) throw cli::UsageError("kiss: deskew_passes must be >= 0");
-            if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
-                throw cli::UsageError("kiss: need 0 <= min_range < max_range and max_range > 1");
-            const std::string correction = p.text("vertical_correction");
-            if (correction != "auto") p.number("vertical_correction");
-            return lidar::make_lidar_algorithm(
-                [config](const stream::SensorInfo& lidar) {
-                    lidar::KissConfig c = config;
-                    c.min_range = std::max(c.min_range, lidar.min_range);
-                    return std::make_unique<lidar::KissOdometry>(c);
-                },
-                correction);
-        },
-});
+/// The odometry's config and the front end's vertical correction (empty: by the sensor).
+struct KissParams {
+    lidar::KissConfig odometry;
+    std::optional<double> vertical_correction;
+};
+
+using algorithm::field;
+using lidar::KissConfig;
+
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<KissParams>(
+    "kiss", "KISS-ICP LiDAR odometry: point-to-point ICP on a voxel map with an adaptive threshold",
+    {{stream::SensorKind::Lidar, true, "one LiDAR (per-point times enable deskewing)"}},
+    algorithm::ParamTable<KissParams>()
+        .number("max_range", field(&KissParams::odometry, &KissConfig::max_range), algorithm::above(1),
+                "metres; the one real parameter (map voxel = max_range / 100)")
+        .number("min_range", field(&KissParams::odometry, &KissConfig::min_range), algorithm::at_least(0),
+                "metres; closer points are dropped (also the sensor's own min_range)")
+        .flag("deskew", field(&KissParams::odometry, &KissConfig::deskew),
+              "motion-compensate scans that carry per-point times")
+        .integer("deskew_passes", field(&KissParams::odometry, &KissConfig::deskew_passes),
+                 algorithm::at_least(0), "deskew and register again with the registered step's velocity")
+        .number_or_auto("vertical_correction", &KissParams::vertical_correction, algorithm::between(-5, 5),
+                        "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0")
+        .check([](const KissParams& p) {
+            if (p.odometry.min_range >= p.odometry.max_range)
+                throw UsageError("kiss: need min_range < max_range");
+        }),
+    [](const KissParams& p) {
+        return lidar::make_lidar_algorithm(
+            [config = p.odometry](const stream::SensorInfo& lidar) {
+                KissConfig c = config;
+                c.min_range = std::max(c.min_range, lidar.min_range);
+                return std::make_unique<lidar::KissOdometry>(c);
+            },
+            p.vertical_correction);
+    }));
 
 } // namespace
 } // namespace slamfuse::algorithms

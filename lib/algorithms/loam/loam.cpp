@@ -1,78 +1,83 @@
 // loam: LOAM-style LiDAR odometry and mapping (odometry.hpp), one LiDAR in, T_world_body per scan out.
+#include "algorithm/registry.hpp"
 #include "algorithms/loam/odometry.hpp"
-#include "cli/cli.hpp"
-#include "run/registry.hpp"
+#include "errors/errors.hpp"
 
 namespace slamfuse::algorithms {
 namespace {
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "loam",
-    .summary = "LOAM LiDAR odometry and mapping: edge and planar features per ring, point-to-line and "
-               "point-to-plane Gauss-Newton against a local feature map",
-    .sensors = {{stream::SensorKind::Lidar, true,
-                 "one LiDAR (rings from the ring field or the elevation; "
-                 "per-point times enable deskewing)"}},
-    .params = {{"max_range", "100",
-                "metres; farther points are dropped, and map points farther from the sensor"},
-               {"min_range", "0", "metres; closer points are dropped (also the sensor's own min_range)"},
-               {"deskew", "true", "motion-compensate scans that carry per-point times"},
-               {"deskew_passes", "1", "deskew and register again with the registered step's velocity"},
-               {"edge_voxel", "0.2", "metres; one edge point per voxel, in the scan and in the map"},
-               {"plane_voxel", "0.4", "metres; one planar point per voxel, in the scan and in the map"},
-               {"edges_per_sector", "20", "most edge points per ring sector (6 sectors a ring)"},
-               {"planes_per_sector", "50", "most planar points per ring sector"},
-               {"edge_threshold", "0.05", "smoothness c above which a point may be an edge"},
-               {"plane_threshold", "0.002", "smoothness c below which a point may be planar"},
-               {"iterations", "15", "most Gauss-Newton iterations a scan (correspondences found anew each)"},
-               {"rings", "field",
-                "field: the stream's ring field when it has one, else from the elevation; "
-                "elevation: always from the elevation (beams and fov of the sensor description)"},
-               {"vertical_correction", "auto",
-                "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0"}},
-    .make =
-        [](const run::Params& p) {
-            lidar::LoamConfig config;
-            config.max_range = p.number("max_range");
-            config.min_range = p.number("min_range");
-            config.deskew = p.flag("deskew");
-            config.deskew_passes = static_cast<int>(p.integer("deskew_passes"));
-            config.edge_voxel = p.number("edge_voxel");
-            config.plane_voxel = p.number("plane_voxel");
-            config.features.edges_per_sector = static_cast<int>(p.integer("edges_per_sector"));
-            config.features.planes_per_sector = static_cast<int>(p.integer("planes_per_sector"));
-            config.features.edge_threshold = p.number("edge_threshold");
-            config.features.plane_threshold = p.number("plane_threshold");
-            config.registration.max_iterations = static_cast<int>(p.integer("iterations"));
-            if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
-                throw cli::UsageError("loam: need 0 <= min_range < max_range and max_range > 1");
-            if (!(config.edge_voxel > 0) || !(config.plane_voxel > 0))
-                throw cli::UsageError("loam: edge_voxel and plane_voxel must be positive");
-            if (config.features.edges_per_sector < 1 || config.features.planes_per_sector < 1 ||
-                config.registration.max_iterations < 1 || config.deskew_passes < 0)
-                throw cli::UsageError("loam: edges_per_sector, planes_per_sector and iterations must be >= "
-                                      "1, deskew_passes >= 0");
-            if (!(config.features.plane_threshold >= 0) ||
-                !(config.features.edge_threshold >= config.features.plane_threshold))
-                throw cli::UsageError("loam: need 0 <= plane_threshold <= edge_threshold");
-            const std::string rings = p.text("rings");
-            if (rings != "field" && rings != "elevation")
-                throw cli::UsageError("loam: rings must be field or elevation, got " + rings);
-            const std::string correction = p.text("vertical_correction");
-            if (correction != "auto") p.number("vertical_correction");
-            config.rings.use_field = rings == "field";
-            return lidar::make_lidar_algorithm(
-                [config](const stream::SensorInfo& lidar) {
-                    lidar::LoamConfig c = config;
-                    c.min_range = std::max(c.min_range, lidar.min_range);
-                    c.rings.beams = lidar.beams;
-                    c.rings.fov_up_deg = lidar.fov_up_deg;
-                    c.rings.fov_down_deg = lidar.fov_down_deg;
-                    return std::make_unique<lidar::LoamOdometry>(c);
-                },
-                correction);
-        },
-});
+/// The odometry's config, the ring source and the front end's vertical correction (empty: by the sensor).
+struct LoamParams {
+    lidar::LoamConfig odometry;
+    std::optional<double> vertical_correction;
+};
+
+using algorithm::field;
+using lidar::LoamConfig;
+
+/// A field of the odometry's config, or of one of its parts.
+template <class T> auto odometry(T LoamConfig::*member) {
+    return field(&LoamParams::odometry, member);
+}
+template <class Part, class T> auto odometry(Part LoamConfig::*part, T Part::*member) {
+    return [part, member](LoamParams& p) -> T& { return p.odometry.*part.*member; };
+}
+
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<LoamParams>(
+    "loam",
+    "LOAM LiDAR odometry and mapping: edge and planar features per ring, point-to-line and point-to-plane "
+    "Gauss-Newton against a local feature map",
+    {{stream::SensorKind::Lidar, true,
+      "one LiDAR (rings from the ring field or the elevation; per-point times enable deskewing)"}},
+    algorithm::ParamTable<LoamParams>()
+        .number("max_range", odometry(&LoamConfig::max_range), algorithm::above(1),
+                "metres; farther points are dropped, and map points farther from the sensor")
+        .number("min_range", odometry(&LoamConfig::min_range), algorithm::at_least(0),
+                "metres; closer points are dropped (also the sensor's own min_range)")
+        .flag("deskew", odometry(&LoamConfig::deskew), "motion-compensate scans that carry per-point times")
+        .integer("deskew_passes", odometry(&LoamConfig::deskew_passes), algorithm::at_least(0),
+                 "deskew and register again with the registered step's velocity")
+        .number("edge_voxel", odometry(&LoamConfig::edge_voxel), algorithm::above(0),
+                "metres; one edge point per voxel, in the scan and in the map")
+        .number("plane_voxel", odometry(&LoamConfig::plane_voxel), algorithm::above(0),
+                "metres; one planar point per voxel, in the scan and in the map")
+        .integer("edges_per_sector", odometry(&LoamConfig::features, &lidar::FeatureConfig::edges_per_sector),
+                 algorithm::at_least(1), "most edge points per ring sector (6 sectors a ring)")
+        .integer("planes_per_sector",
+                 odometry(&LoamConfig::features, &lidar::FeatureConfig::planes_per_sector),
+                 algorithm::at_least(1), "most planar points per ring sector")
+        .number("edge_threshold", odometry(&LoamConfig::features, &lidar::FeatureConfig::edge_threshold),
+                algorithm::at_least(0), "smoothness c above which a point may be an edge")
+        .number("plane_threshold", odometry(&LoamConfig::features, &lidar::FeatureConfig::plane_threshold),
+                algorithm::at_least(0), "smoothness c below which a point may be planar")
+        .integer("iterations",
+                 odometry(&LoamConfig::registration, &lidar::RegistrationSettings::max_iterations),
+                 algorithm::at_least(1),
+                 "most Gauss-Newton iterations a scan (correspondences found anew each)")
+        .choice("rings", odometry(&LoamConfig::rings, &lidar::RingSpec::use_field),
+                std::vector<std::pair<std::string, bool>>{{"field", true}, {"elevation", false}},
+                "field: the stream's ring field when it has one, else from the elevation; elevation: always "
+                "from the elevation (beams and fov of the sensor description)")
+        .number_or_auto("vertical_correction", &LoamParams::vertical_correction, algorithm::between(-5, 5),
+                        "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0")
+        .check([](const LoamParams& p) {
+            if (p.odometry.min_range >= p.odometry.max_range)
+                throw UsageError("loam: need min_range < max_range");
+            if (!(p.odometry.features.edge_threshold >= p.odometry.features.plane_threshold))
+                throw UsageError("loam: need plane_threshold <= edge_threshold");
+        }),
+    [](const LoamParams& p) {
+        return lidar::make_lidar_algorithm(
+            [config = p.odometry](const stream::SensorInfo& lidar) {
+                LoamConfig c = config;
+                c.min_range = std::max(c.min_range, lidar.min_range);
+                c.rings.beams = lidar.beams;
+                c.rings.fov_up_deg = lidar.fov_up_deg;
+                c.rings.fov_down_deg = lidar.fov_down_deg;
+                return std::make_unique<lidar::LoamOdometry>(c);
+            },
+            p.vertical_correction);
+    }));
 
 } // namespace
 } // namespace slamfuse::algorithms

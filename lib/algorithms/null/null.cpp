@@ -1,19 +1,19 @@
 // null: takes every camera, depth, LiDAR and IMU record and answers nothing. The overhead baseline: what
 // slam-run costs around an algorithm that costs nothing.
-#include "run/registry.hpp"
+#include "algorithm/registry.hpp"
 
 namespace slamfuse::algorithms {
 namespace {
 
 using stream::SensorKind;
 
-class Null final : public run::Algorithm {
+class Null final : public algorithm::Algorithm {
   public:
     void init(const std::map<std::uint16_t, stream::SensorInfo>&) override {}
-    run::Output process(const stream::Record&) override { return {}; }
+    algorithm::Output process(const stream::Record&) override { return {}; }
 };
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::AlgorithmInfo{
     .name = "null",
     .summary = "consumes every sensor record and emits nothing (the overhead baseline)",
     .sensors = {{SensorKind::Camera, false, "any camera"},
@@ -22,7 +22,7 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
                 {SensorKind::Lidar, false, "any LiDAR"},
                 {SensorKind::Imu, false, "any IMU"}},
     .params = {},
-    .make = [](const run::Params&) { return std::make_unique<Null>(); },
+    .make = [](const algorithm::ParamValues&) { return std::make_unique<Null>(); },
 });
 
 } // namespace

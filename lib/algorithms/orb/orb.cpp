@@ -1,10 +1,10 @@
 // orb: sparse ORB-feature visual odometry with a local map (odometry.hpp), RGB-D, stereo or monocular by
 // the sensors in the stream. This file turns records into frames and poses into T_world_body.
+#include "algorithm/registry.hpp"
 #include "algorithms/orb/camera.hpp"
 #include "algorithms/orb/odometry.hpp"
-#include "cli/cli.hpp"
+#include "errors/errors.hpp"
 #include "geometry/se3.hpp"
-#include "run/registry.hpp"
 #include "stream/opencv.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -36,7 +36,7 @@ cv::Mat to_gray(const stream::Image& image) {
     }
 }
 
-class Orb final : public run::Algorithm {
+class Orb final : public algorithm::Algorithm {
   public:
     explicit Orb(const orb::OrbConfig& config) : config_(config), extractor_(config) {}
 
@@ -90,10 +90,10 @@ class Orb final : public run::Algorithm {
         odometry_.emplace(config_, rig_camera_, extractor_.level_sigma(), bf, mode_ == Mode::Mono);
     }
 
-    run::Output process(const stream::Record& record) override {
+    algorithm::Output process(const stream::Record& record) override {
         const std::uint16_t id = record.header.sensor_id;
         if (id != left_id_ && (mode_ == Mode::Mono || id != second_id_)) return {};
-        run::Output out;
+        algorithm::Output out;
         if (record.header.frame_id != frame_) {
             if (!left_.empty() || !second_.empty())
                 append(out, odometry_->unusable("frame " + std::to_string(frame_) + " is incomplete"));
@@ -148,7 +148,7 @@ class Orb final : public run::Algorithm {
         return odometry_->track(std::move(frame));
     }
 
-    void append(run::Output& out, orb::TrackResult r) {
+    void append(algorithm::Output& out, orb::TrackResult r) {
         out.events.insert(out.events.end(), r.events.begin(), r.events.end());
         // T_world_body with the world at the first keyframe's body: T_body_camera T_wc T_camera_body.
         if (r.T_wc) out.pose = geometry::to_stream(T_body_camera_ * *r.T_wc * T_body_camera_.inverse());
@@ -168,69 +168,56 @@ class Orb final : public run::Algorithm {
     cv::Mat left_, second_;
 };
 
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "orb",
-    .summary = "sparse ORB visual odometry with a local map, PnP + RANSAC, keyframes, windowed bundle "
-               "adjustment (Ceres), relocalisation; RGB-D, stereo or monocular",
-    .sensors = {{stream::SensorKind::Camera, true, "a pinhole camera (mono8, mono16, rgb8 or bgr8)"},
-                {stream::SensorKind::Depth, false, "a depth image registered to the camera (RGB-D mode)"},
-                {stream::SensorKind::StereoPair, false, "a stereo pair of two cameras (stereo mode)"}},
-    .params = {{"mode", "auto",
-                "rgbd, stereo, mono, or auto: rgbd with a depth sensor, else stereo with a pair, else mono"},
-               {"features", "1000", "ORB features a frame"},
-               {"scale_factor", "1.2", "pyramid scale between levels"},
-               {"levels", "8", "pyramid levels"},
-               {"fast_threshold", "20", "FAST corner threshold"},
-               {"match_distance", "60", "largest Hamming distance of a match (of 256)"},
-               {"search_radius", "15", "pixels around a predicted projection searched for its match"},
-               {"ransac_px", "3", "PnP RANSAC inlier threshold, pixels at level 0"},
-               {"min_inliers", "20", "fewer PnP inliers: tracking lost"},
-               {"reloc_inliers", "30", "inliers needed to relocalise against a keyframe"},
-               {"keyframe_ratio", "0.75",
-                "new keyframe when fewer than this share of the reference keyframe's points are tracked"},
-               {"keyframe_interval", "30", "frames; a keyframe at least this often"},
-               {"local_keyframes", "8", "keyframes whose points form the local map"},
-               {"max_depth", "30", "metres; RGB-D depth beyond is not mapped"},
-               {"stereo_max_depth", "120", "baselines; stereo points beyond are not mapped"},
-               {"ba_window", "5", "keyframes in the sliding-window bundle adjustment (0: none)"},
-               {"ba_iterations", "10", "Levenberg-Marquardt iterations of each bundle adjustment"},
-               {"init_parallax_deg", "1", "monocular: median parallax needed to initialise"}},
-    .make =
-        [](const run::Params& p) {
-            orb::OrbConfig c;
-            try {
-                c.mode = orb::mode_from_string(p.text("mode"));
-            } catch (const std::invalid_argument& e) {
-                throw cli::UsageError(e.what());
-            }
-            c.features = static_cast<int>(p.integer("features"));
-            c.scale_factor = p.number("scale_factor");
-            c.levels = static_cast<int>(p.integer("levels"));
-            c.fast_threshold = static_cast<int>(p.integer("fast_threshold"));
-            c.match_distance = static_cast<int>(p.integer("match_distance"));
-            c.search_radius = p.number("search_radius");
-            c.ransac_px = p.number("ransac_px");
-            c.min_inliers = static_cast<int>(p.integer("min_inliers"));
-            c.reloc_inliers = static_cast<int>(p.integer("reloc_inliers"));
-            c.keyframe_ratio = p.number("keyframe_ratio");
-            c.keyframe_interval = static_cast<int>(p.integer("keyframe_interval"));
-            c.local_keyframes = static_cast<int>(p.integer("local_keyframes"));
-            c.max_depth = p.number("max_depth");
-            c.stereo_max_depth = p.number("stereo_max_depth");
-            c.ba_window = static_cast<int>(p.integer("ba_window"));
-            c.ba_iterations = static_cast<int>(p.integer("ba_iterations"));
-            c.init_parallax_deg = p.number("init_parallax_deg");
-            if (c.features < 50 || c.features > 20000 || !(c.scale_factor > 1 && c.scale_factor <= 2) ||
-                c.levels < 1 || c.levels > 16 || c.fast_threshold < 1 || c.match_distance < 1 ||
-                c.match_distance > 256 || !(c.search_radius > 0) || !(c.ransac_px > 0) || c.min_inliers < 6 ||
-                c.reloc_inliers < 6 || !(c.keyframe_ratio > 0 && c.keyframe_ratio <= 1) ||
-                c.keyframe_interval < 1 || c.local_keyframes < 1 || !(c.max_depth > 0) ||
-                !(c.stereo_max_depth > 0) || c.ba_window < 0 || c.ba_iterations < 1 ||
-                !(c.init_parallax_deg > 0))
-                throw cli::UsageError("orb: a parameter is out of range (see slam-run --list)");
-            return std::make_unique<Orb>(c);
-        },
-});
+using algorithm::above;
+using algorithm::at_least;
+using algorithm::between;
+using orb::OrbConfig;
+
+SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<OrbConfig>(
+    "orb",
+    "sparse ORB visual odometry with a local map, PnP + RANSAC, keyframes, windowed bundle adjustment "
+    "(Ceres), "
+    "relocalisation; RGB-D, stereo or monocular",
+    {{stream::SensorKind::Camera, true, "a pinhole camera (mono8, mono16, rgb8 or bgr8)"},
+     {stream::SensorKind::Depth, false, "a depth image registered to the camera (RGB-D mode)"},
+     {stream::SensorKind::StereoPair, false, "a stereo pair of two cameras (stereo mode)"}},
+    algorithm::ParamTable<OrbConfig>()
+        .choice("mode", &OrbConfig::mode,
+                std::vector<std::pair<std::string, Mode>>{{"auto", Mode::Auto},
+                                                          {"rgbd", Mode::Rgbd},
+                                                          {"stereo", Mode::Stereo},
+                                                          {"mono", Mode::Mono}},
+                "rgbd, stereo, mono, or auto: rgbd with a depth sensor, else stereo with a pair, else mono")
+        .integer("features", &OrbConfig::features, between(50, 20000), "ORB features a frame")
+        .number("scale_factor", &OrbConfig::scale_factor, algorithm::above_up_to(1, 2),
+                "pyramid scale between levels")
+        .integer("levels", &OrbConfig::levels, between(1, 16), "pyramid levels")
+        .integer("fast_threshold", &OrbConfig::fast_threshold, at_least(1), "FAST corner threshold")
+        .integer("match_distance", &OrbConfig::match_distance, between(1, 256),
+                 "largest Hamming distance of a match (of 256)")
+        .number("search_radius", &OrbConfig::search_radius, above(0),
+                "pixels around a predicted projection searched for its match")
+        .number("ransac_px", &OrbConfig::ransac_px, above(0),
+                "PnP RANSAC inlier threshold, pixels at level 0")
+        .integer("min_inliers", &OrbConfig::min_inliers, at_least(6), "fewer PnP inliers: tracking lost")
+        .integer("reloc_inliers", &OrbConfig::reloc_inliers, at_least(6),
+                 "inliers needed to relocalise against a keyframe")
+        .number("keyframe_ratio", &OrbConfig::keyframe_ratio, algorithm::above_up_to(0, 1),
+                "new keyframe when fewer than this share of the reference keyframe's points are tracked")
+        .integer("keyframe_interval", &OrbConfig::keyframe_interval, at_least(1),
+                 "frames; a keyframe at least this often")
+        .integer("local_keyframes", &OrbConfig::local_keyframes, at_least(1),
+                 "keyframes whose points form the local map")
+        .number("max_depth", &OrbConfig::max_depth, above(0), "metres; RGB-D depth beyond is not mapped")
+        .number("stereo_max_depth", &OrbConfig::stereo_max_depth, above(0),
+                "baselines; stereo points beyond are not mapped")
+        .integer("ba_window", &OrbConfig::ba_window, at_least(0),
+                 "keyframes in the sliding-window bundle adjustment (0: none)")
+        .integer("ba_iterations", &OrbConfig::ba_iterations, at_least(1),
+                 "Levenberg-Marquardt iterations of each bundle adjustment")
+        .number("init_parallax_deg", &OrbConfig::init_parallax_deg, above(0),
+                "monocular: median parallax needed to initialise"),
+    [](const OrbConfig& c) { return std::make_unique<Orb>(c); }));
 
 } // namespace
 } // namespace slamfuse::algorithms

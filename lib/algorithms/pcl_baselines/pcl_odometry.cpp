@@ -3,12 +3,12 @@
 // kiss), predicted with a constant velocity and registered by PCL either to a voxel-filtered local map of
 // the scans so far (target=map, the default) or to the previous scan alone (target=frame).
 // PCL headers stay in this file.
+#include "algorithm/registry.hpp"
 #include "algorithms/kiss/frame.hpp"
 #include "algorithms/kiss/motion_model.hpp"
 #include "algorithms/kiss/preprocess.hpp"
 #include "algorithms/kiss/voxel_map.hpp"
-#include "cli/cli.hpp"
-#include "run/registry.hpp"
+#include "errors/errors.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -112,51 +112,50 @@ class PclOdometry final : public lidar::Odometry {
     lidar::MotionModel motion_;
 };
 
-std::unique_ptr<run::Algorithm> make_baseline(const std::string& method, const run::Params& p) {
-    BaselineConfig config;
-    config.method = method;
-    config.max_range = p.number("max_range");
-    config.min_range = p.number("min_range");
-    const std::string target = p.text("target");
-    if (target != "map" && target != "frame")
-        throw cli::UsageError(method + ": target must be map or frame, got " + target);
-    config.to_map = target == "map";
-    if (!(config.max_range > 1) || !(config.min_range >= 0) || config.min_range >= config.max_range)
-        throw cli::UsageError(method + ": need 0 <= min_range < max_range and max_range > 1");
-    const std::string correction = p.text("vertical_correction");
-    if (correction != "auto") p.number("vertical_correction");
-    return lidar::make_lidar_algorithm(
-        [config](const stream::SensorInfo& lidar) {
-            BaselineConfig c = config;
-            c.min_range = std::max(c.min_range, lidar.min_range);
-            return std::make_unique<PclOdometry>(c);
-        },
-        correction);
+/// The baseline's config and the front end's vertical correction (empty: by the sensor).
+struct BaselineParams {
+    BaselineConfig odometry;
+    std::optional<double> vertical_correction;
+};
+
+using algorithm::field;
+
+algorithm::AlgorithmInfo describe_baseline(const std::string& method, const std::string& summary) {
+    return algorithm::describe<BaselineParams>(
+        method, summary, {{stream::SensorKind::Lidar, true, "one LiDAR"}},
+        algorithm::ParamTable<BaselineParams>()
+            .choice("target", field(&BaselineParams::odometry, &BaselineConfig::to_map),
+                    std::vector<std::pair<std::string, bool>>{{"map", true}, {"frame", false}},
+                    "map: register to a voxel-filtered local map; frame: to the previous scan")
+            .number("max_range", field(&BaselineParams::odometry, &BaselineConfig::max_range),
+                    algorithm::above(1), "metres; also sets the subsampling voxel (max_range / 100)")
+            .number("min_range", field(&BaselineParams::odometry, &BaselineConfig::min_range),
+                    algorithm::at_least(0),
+                    "metres; closer points are dropped (also the sensor's own min_range)")
+            .number_or_auto(
+                "vertical_correction", &BaselineParams::vertical_correction, algorithm::between(-5, 5),
+                "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0")
+            .check([method](const BaselineParams& p) {
+                if (p.odometry.min_range >= p.odometry.max_range)
+                    throw UsageError(method + ": need min_range < max_range");
+            }),
+        [method](const BaselineParams& p) {
+            BaselineConfig config = p.odometry;
+            config.method = method;
+            return lidar::make_lidar_algorithm(
+                [config](const stream::SensorInfo& lidar) {
+                    BaselineConfig c = config;
+                    c.min_range = std::max(c.min_range, lidar.min_range);
+                    return std::make_unique<PclOdometry>(c);
+                },
+                p.vertical_correction);
+        });
 }
 
-std::vector<run::ParamSpec> baseline_params() {
-    return {{"target", "map", "map: register to a voxel-filtered local map; frame: to the previous scan"},
-            {"max_range", "100", "metres; also sets the subsampling voxel (max_range / 100)"},
-            {"min_range", "0", "metres; closer points are dropped (also the sensor's own min_range)"},
-            {"vertical_correction", "auto",
-             "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0"}};
-}
-
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "gicp",
-    .summary = "baseline: PCL Generalized-ICP LiDAR odometry, scan to local map (or to the previous scan)",
-    .sensors = {{stream::SensorKind::Lidar, true, "one LiDAR"}},
-    .params = baseline_params(),
-    .make = [](const run::Params& p) { return make_baseline("gicp", p); },
-});
-
-SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
-    .name = "ndt",
-    .summary = "baseline: PCL 3D NDT LiDAR odometry, scan to local map (or to the previous scan)",
-    .sensors = {{stream::SensorKind::Lidar, true, "one LiDAR"}},
-    .params = baseline_params(),
-    .make = [](const run::Params& p) { return make_baseline("ndt", p); },
-});
+SLAMFUSE_REGISTER_ALGORITHM(describe_baseline(
+    "gicp", "baseline: PCL Generalized-ICP LiDAR odometry, scan to local map (or to the previous scan)"));
+SLAMFUSE_REGISTER_ALGORITHM(describe_baseline(
+    "ndt", "baseline: PCL 3D NDT LiDAR odometry, scan to local map (or to the previous scan)"));
 
 } // namespace
 } // namespace slamfuse::algorithms

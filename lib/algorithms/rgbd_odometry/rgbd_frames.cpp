@@ -46,7 +46,7 @@ void undistortion(const stream::SensorInfo& cam, RgbdCamera& c) {
     }
 }
 
-class RgbdAlgorithm final : public run::Algorithm {
+class RgbdAlgorithm final : public algorithm::Algorithm {
   public:
     explicit RgbdAlgorithm(TrackerFactory factory) : factory_(std::move(factory)) {}
 
@@ -56,8 +56,8 @@ class RgbdAlgorithm final : public run::Algorithm {
         tracker_ = factory_(camera_);
     }
 
-    run::Output process(const stream::Record& record) override {
-        run::Output out;
+    algorithm::Output process(const stream::Record& record) override {
+        algorithm::Output out;
         const std::uint16_t sensor = record.header.sensor_id;
         if (sensor != camera_.camera_id && sensor != camera_.depth_id) return out; // another camera
         const std::uint64_t frame = record.header.frame_id;
@@ -103,7 +103,7 @@ class RgbdAlgorithm final : public run::Algorithm {
     }
 
   private:
-    void answer(const Tracked& tracked, run::Output& out) {
+    void answer(const Tracked& tracked, algorithm::Output& out) {
         if (!tracked.T_world_camera) {
             out.events.push_back({stream::EventKind::TrackingLost, tracked.lost_reason});
             lost_ = true;
@@ -263,11 +263,11 @@ std::string unusable_reason(const RgbdFrame& frame, double min_valid_depth, bool
     return "";
 }
 
-std::unique_ptr<run::Algorithm> make_rgbd_algorithm(TrackerFactory factory) {
+std::unique_ptr<algorithm::Algorithm> make_rgbd_algorithm(TrackerFactory factory) {
     return std::make_unique<RgbdAlgorithm>(std::move(factory));
 }
 
-std::vector<run::SensorNeed> rgbd_sensor_needs() {
+std::vector<algorithm::SensorNeed> rgbd_sensor_needs() {
     return {{stream::SensorKind::Camera, true,
              "the pinhole camera (RGB, BGR or mono) the depth is registered to"},
             {stream::SensorKind::Depth, true,

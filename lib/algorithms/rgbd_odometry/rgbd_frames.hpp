@@ -1,10 +1,10 @@
 #pragma once
 // The RGB-D front end shared by rgbd-odometry and kinfu: the camera and its registered depth sensor checked
 // once at init, colour and depth records of the same frame paired, and the pair handed to a tracker as a
-// grey image and a depth map in metres. The adapter to run::Algorithm turns the tracker's answers into
+// grey image and a depth map in metres. The adapter to algorithm::Algorithm turns the tracker's answers into
 // poses (T_world_body, world = body at the first tracked frame) and events, the same way for both.
 // Include only inside these two algorithms: it pulls in OpenCV.
-#include "run/algorithm.hpp"
+#include "algorithm/algorithm.hpp"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -59,11 +59,11 @@ using TrackerFactory = std::function<std::unique_ptr<Tracker>(const RgbdCamera&)
 std::string unusable_reason(const RgbdFrame& frame, double min_valid_depth, bool need_texture,
                             double min_texture);
 
-/// The run::Algorithm that pairs the records and drives the tracker made by `factory` at init.
-std::unique_ptr<run::Algorithm> make_rgbd_algorithm(TrackerFactory factory);
+/// The algorithm::Algorithm that pairs the records and drives the tracker made by `factory` at init.
+std::unique_ptr<algorithm::Algorithm> make_rgbd_algorithm(TrackerFactory factory);
 
 /// The sensors both algorithms declare.
-std::vector<run::SensorNeed> rgbd_sensor_needs();
+std::vector<algorithm::SensorNeed> rgbd_sensor_needs();
 
 /// 4x4 CV_64F <-> Eigen.
 Eigen::Isometry3d to_eigen(const cv::Mat& Rt);

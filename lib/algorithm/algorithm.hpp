@@ -2,47 +2,26 @@
 // The one interface every SLAM algorithm implements, built in or served by an adapter
 // (docs/adapter-protocol.md).
 //
-// Life of an algorithm: the registry makes it from validated parameters; init() gets the descriptions of
+// Life of an algorithm: the registry makes it from its config (params.hpp); init() gets the descriptions of
 // the stream's sensors of the kinds it declared; process() gets each data record of those sensors, one at
 // a time in stream order, and answers with a pose for that record's frame when it has one, plus events;
 // finish() may return a final trajectory (after global optimisation), recorded with the kPoseFinal flag.
 #include "stream/reader.hpp"
 #include "stream/records.hpp"
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace slamfuse::run {
+namespace slamfuse::algorithm {
 
 /// A sensor kind the algorithm consumes. Records of other kinds are never given to it.
 struct SensorNeed {
     stream::SensorKind kind;
     bool required = true; // the run refuses a stream without one
     std::string help;
-};
-
-/// A parameter, always given as text (`--param key=value`, or a JSON config value).
-struct ParamSpec {
-    std::string name;
-    std::string default_value;
-    std::string help;
-};
-
-/// Parameter values after defaults and validation: every declared name is present.
-class Params {
-  public:
-    Params() = default;
-    explicit Params(std::map<std::string, std::string> values) : values_(std::move(values)) {}
-    const std::string& text(const std::string& name) const; // throws std::invalid_argument if undeclared
-    double number(const std::string& name) const;           // throws std::invalid_argument if not a number
-    long long integer(const std::string& name) const;
-    bool flag(const std::string& name) const; // true/false/1/0/yes/no
-    const std::map<std::string, std::string>& values() const { return values_; }
-
-  private:
-    std::map<std::string, std::string> values_;
 };
 
 /// What the algorithm answers for one record.
@@ -69,4 +48,4 @@ class Algorithm {
     virtual std::vector<FinalPose> finish() { return {}; }
 };
 
-} // namespace slamfuse::run
+} // namespace slamfuse::algorithm
