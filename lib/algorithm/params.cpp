@@ -32,8 +32,12 @@ std::string Range::to_string() const {
     const auto end = [](double v) {
         return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : format_number(v);
     };
-    return (min_open || std::isinf(min) ? "(" : "[") + end(min) + ", " + end(max) +
-           (max_open || std::isinf(max) ? ")" : "]");
+    std::string text(min_open || std::isinf(min) ? "(" : "[");
+    text += end(min);
+    text += ", ";
+    text += end(max);
+    text += max_open || std::isinf(max) ? ")" : "]";
+    return text;
 }
 
 Range any() {

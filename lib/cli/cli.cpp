@@ -1,11 +1,10 @@
 #include "cli/cli.hpp"
 
+#include "errors/report.hpp"
 #include "slamfuse/version.hpp"
-#include "stream/error.hpp"
 
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,11 +16,6 @@ namespace slamfuse::cli {
 namespace {
 
 std::string g_tool = "slamfuse";
-
-void print_error(const std::string& message) {
-    std::fprintf(stderr, "%s: error: %s\n", g_tool.c_str(), message.c_str());
-    std::fflush(stderr);
-}
 
 double now_s() {
     using namespace std::chrono;
@@ -36,26 +30,7 @@ std::string_view tool_name() {
 
 int run(std::string_view tool, const std::function<int()>& body) {
     g_tool = std::string(tool);
-    std::signal(SIGPIPE, SIG_IGN);
-    try {
-        const int code = body();
-        std::fflush(stdout);
-        return code;
-    } catch (const stream::BrokenPipe&) {
-        return kOk;
-    } catch (const UsageError& e) {
-        print_error(e.what());
-        return kUsage;
-    } catch (const stream::StreamError& e) {
-        print_error(e.what());
-        return kCorrupt;
-    } catch (const Failure& e) {
-        print_error(e.what());
-        return e.code();
-    } catch (const std::exception& e) {
-        print_error(e.what());
-        return kFailure;
-    }
+    return report_errors(tool, body);
 }
 
 int open_input(const std::string& path, bool force) {

@@ -19,9 +19,8 @@ using slamfuse::kOk;
 using slamfuse::kUsage;
 using slamfuse::UsageError;
 
-/// Runs a tool's body, prints any error once as "<tool>: error: <message>" and maps it to an exit code:
-/// UsageError 2, stream::StreamError 3, Failure its code, anything else 1. A broken pipe downstream
-/// ends the tool quietly with 0. SIGPIPE is ignored so that it surfaces as EPIPE.
+/// Runs a tool's body through report_errors (errors/report.hpp: one error line, its exit code) and
+/// remembers the tool's name for warnings and notes.
 int run(std::string_view tool, const std::function<int()>& body);
 
 /// The tool name that run() was given, for messages.

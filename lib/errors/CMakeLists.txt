@@ -1,2 +1,3 @@
-add_library(slam_errors INTERFACE)
-target_include_directories(slam_errors INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/lib> $<INSTALL_INTERFACE:include>)
+# Error kinds, exit codes and the one function that reports them: below every other library.
+add_library(slam_errors STATIC report.cpp)
+target_include_directories(slam_errors PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/lib> $<INSTALL_INTERFACE:include/slamfuse>)

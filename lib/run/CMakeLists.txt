@@ -5,8 +5,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # memory, the FIFO channel and the in-process runner that times the algorithm. A third-party adapter links
 # this alone (find_package(slamfuse) -> slamfuse::adapter, docs/architecture.md); it needs neither the
 # command-line layer nor OpenCV or PCL.
-add_library(slam_adapter STATIC adapter.cpp clock.cpp fifo.cpp input_watch.cpp local_runner.cpp protocol.cpp shm.cpp)
-target_link_libraries(slam_adapter PUBLIC slam_algorithm slam_stream Threads::Threads)
+add_library(slam_adapter STATIC adapter.cpp adapter_main.cpp clock.cpp fifo.cpp input_watch.cpp local_runner.cpp protocol.cpp shm.cpp)
+target_link_libraries(slam_adapter PUBLIC slam_algorithm slam_errors slam_stream Threads::Threads)
 
 # The driver side: slam-run's drive loop, adapter processes, containers, parameter sources.
 if(NOT SLAMFUSE_ADAPTER_ONLY)

@@ -6,3 +6,5 @@ add_dependencies(test_run slam-run slam-adapter fault-adapter stream-fixture)
 # The direct-call baseline of scripts/bench-run.sh.
 add_executable(run-bench run_bench.cpp)
 target_link_libraries(run-bench PRIVATE slam_algorithms slam_adapter slam_cli)
+# The adapter package built out of tree and driven by slam-run (cmake/install.cmake, examples/adapter/).
+add_test(NAME run-adapter-package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/adapter_package.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)

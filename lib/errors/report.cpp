@@ -1,0 +1,39 @@
+#include "errors/report.hpp"
+
+#include "errors/errors.hpp"
+#include "stream/error.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+namespace slamfuse {
+
+int report_errors(std::string_view tool, const std::function<int()>& body) {
+    std::signal(SIGPIPE, SIG_IGN);
+    const auto print = [&](const char* message) {
+        std::fprintf(stderr, "%.*s: error: %s\n", static_cast<int>(tool.size()), tool.data(), message);
+        std::fflush(stderr);
+    };
+    try {
+        const int code = body();
+        std::fflush(stdout);
+        return code;
+    } catch (const stream::BrokenPipe&) {
+        return kOk;
+    } catch (const UsageError& e) {
+        print(e.what());
+        return kUsage;
+    } catch (const stream::StreamError& e) {
+        print(e.what());
+        return kCorrupt;
+    } catch (const Failure& e) {
+        print(e.what());
+        return e.code();
+    } catch (const std::exception& e) {
+        print(e.what());
+        return kFailure;
+    }
+}
+
+} // namespace slamfuse
