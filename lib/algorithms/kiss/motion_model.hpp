@@ -2,9 +2,13 @@
 // Constant-velocity motion model shared by the LiDAR methods: the last pose, its stamp, and the twist per
 // second of the last step, xi = log(T_prev^-1 T) / dt (the sensor's motion in its own frame);
 // the prediction at stamp s is T exp((s - stamp) xi).
-#include "algorithms/kiss/se3.hpp"
+#include "geometry/lie.hpp"
 
 namespace slamfuse::algorithms::lidar {
+
+using geometry::se3_exp;
+using geometry::se3_log;
+using geometry::Vector6d;
 
 struct MotionModel {
     bool started = false;

@@ -2,11 +2,13 @@
 // Gauss-Newton normal equations of an SE(3) registration, summed over residuals (in parallel, then
 // added): H = sum_i J_i^T w_i J_i, b = sum_i J_i^T w_i e_i, and the number of residuals; the step solves
 // H dx = -b. Shared by kiss's ICP and loam's feature registration.
-#include "algorithms/kiss/se3.hpp"
+#include "geometry/lie.hpp"
 
 #include <cstddef>
 
 namespace slamfuse::algorithms::lidar {
+
+using geometry::Vector6d;
 
 struct NormalEquations {
     Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();

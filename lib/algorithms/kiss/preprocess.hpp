@@ -1,11 +1,14 @@
 #pragma once
 // Scan preprocessing shared by the LiDAR methods: range filter, motion compensation, voxel subsampling.
 #include "algorithms/kiss/frame.hpp"
-#include "algorithms/kiss/se3.hpp"
+#include "geometry/lie.hpp"
 
 #include <vector>
 
 namespace slamfuse::algorithms::lidar {
+
+using geometry::se3_exp;
+using geometry::Vector6d;
 
 /// Integer voxel coordinates floor(p / size), and their hash (three large primes, xor).
 using Voxel = Eigen::Vector3i;

@@ -24,7 +24,7 @@ NormalEquations linearise(const std::vector<Eigen::Vector3d>& points, const Voxe
                 if (r2 > max_sq) continue;
                 Eigen::Matrix<double, 3, 6> J;
                 J.leftCols<3>().setIdentity();
-                J.rightCols<3>() = -skew(p);
+                J.rightCols<3>() = -geometry::skew(p);
                 if (s.planar && q->normal) {
                     // Along the plane's normal only: e = n . r, de/dx = n^T J.
                     const Eigen::Vector3d& n = *q->normal;

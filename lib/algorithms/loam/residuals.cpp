@@ -13,7 +13,7 @@ std::optional<Spread> spread(const std::vector<Eigen::Vector3d>& points) {
 Eigen::Matrix<double, 3, 6> point_jacobian(const Eigen::Vector3d& q) {
     Eigen::Matrix<double, 3, 6> J;
     J.leftCols<3>().setIdentity();
-    J.rightCols<3>() = -skew(q);
+    J.rightCols<3>() = -geometry::skew(q);
     return J;
 }
 

@@ -8,7 +8,7 @@
 // Fits from the covariance of the neighbours (eigenvalues l0 <= l1 <= l2): a line when l2 > line_ratio l1
 // (u the eigenvector of l2); a plane when every neighbour is within plane_tolerance of it (n the
 // eigenvector of l0, the least-squares plane through the centroid).
-#include "algorithms/kiss/se3.hpp"
+#include "geometry/lie.hpp"
 
 #include <optional>
 #include <vector>

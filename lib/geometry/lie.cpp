@@ -1,8 +1,8 @@
-#include "algorithms/kiss/se3.hpp"
+#include "geometry/lie.hpp"
 
 #include <cmath>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::geometry {
 
 Eigen::Isometry3d se3_exp(const Vector6d& twist) {
     const Eigen::Vector3d v = twist.head<3>(), w = twist.tail<3>();
@@ -36,4 +36,4 @@ Vector6d se3_log(const Eigen::Isometry3d& pose) {
     return twist;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::geometry
