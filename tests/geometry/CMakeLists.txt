@@ -1,1 +1,1 @@
-slamfuse_add_tests(geometry_tests trajectory_io_test.cpp LIBS slam_geometry)
+slamfuse_add_tests(geometry_tests trajectory_io_test.cpp test_lie.cpp LIBS slam_geometry)
