@@ -6,10 +6,10 @@
 #include "kitti_slice.hpp"
 #include "support.hpp"
 
-#include "algorithms/loam/features.hpp"
-#include "algorithms/loam/registration.hpp"
-#include "algorithms/loam/residuals.hpp"
-#include "algorithms/loam/rings.hpp"
+#include "algorithms/lidar/loam/features.hpp"
+#include "algorithms/lidar/loam/registration.hpp"
+#include "algorithms/lidar/loam/residuals.hpp"
+#include "algorithms/lidar/loam/rings.hpp"
 
 #include <doctest/doctest.h>
 
@@ -17,6 +17,7 @@
 #include <random>
 
 using namespace slamfuse::algorithms::lidar;
+using namespace slamfuse::algorithms::loam;
 using slamfuse::test::ate;
 using slamfuse::test::bin;
 using slamfuse::test::check_damaged_slice;

@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::gt {
 namespace {
 
 class GroundTruth final : public run::Algorithm {
@@ -40,4 +40,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::gt

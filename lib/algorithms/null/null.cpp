@@ -2,7 +2,7 @@
 // slam-run costs around an algorithm that costs nothing.
 #include "run/registry.hpp"
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::null {
 namespace {
 
 using stream::SensorKind;
@@ -26,4 +26,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::null

@@ -1,10 +1,17 @@
 // kiss: KISS-ICP LiDAR odometry (odometry.hpp), one LiDAR in, T_world_body per scan out.
-#include "algorithms/kiss/odometry.hpp"
+#include "algorithms/lidar/kiss/odometry.hpp"
 #include "cli/cli.hpp"
 #include "run/registry.hpp"
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::kiss {
 namespace {
+
+// The registration below still names these lidar:: (their namespace before the family layout).
+namespace lidar {
+using algorithms::lidar::make_lidar_algorithm;
+using kiss::KissConfig;
+using kiss::KissOdometry;
+} // namespace lidar
 
 SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
     .name = "kiss",
@@ -39,4 +46,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::kiss

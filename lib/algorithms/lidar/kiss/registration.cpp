@@ -1,12 +1,19 @@
-#include "algorithms/kiss/registration.hpp"
+#include "algorithms/lidar/kiss/registration.hpp"
 
-#include "algorithms/kiss/normal_equations.hpp"
+#include "algorithms/lidar/normal_equations.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::kiss {
+
+using lidar::NormalEquations;
+using lidar::se3_exp;
+using lidar::skew;
+using lidar::transformed;
+using lidar::Vector6d;
+using lidar::VoxelMap;
 namespace {
 
 NormalEquations linearise(const std::vector<Eigen::Vector3d>& points, const VoxelMap& map,
@@ -73,4 +80,4 @@ IcpResult register_scan(const std::vector<Eigen::Vector3d>& source, const VoxelM
     return result;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::kiss

@@ -1,9 +1,9 @@
-#include "algorithms/kiss/adaptive_threshold.hpp"
+#include "algorithms/lidar/kiss/adaptive_threshold.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::kiss {
 
 void AdaptiveThreshold::add(const Eigen::Isometry3d& correction, const Eigen::Isometry3d& motion) {
     if (motion.translation().norm() < min_motion_) return;
@@ -18,4 +18,4 @@ double AdaptiveThreshold::sigma() const {
     return count_ == 0 ? initial_sigma_ : std::sqrt(sum_squares_ / static_cast<double>(count_));
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::kiss

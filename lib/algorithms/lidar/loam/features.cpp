@@ -1,4 +1,4 @@
-#include "algorithms/loam/features.hpp"
+#include "algorithms/lidar/loam/features.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 std::vector<double> curvatures(const std::vector<Eigen::Vector3d>& points,
                                const std::vector<std::size_t>& line) {
@@ -127,4 +127,4 @@ Features extract_features(const std::vector<Eigen::Vector3d>& points,
     return out;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -1,8 +1,12 @@
-#include "algorithms/loam/residuals.hpp"
+#include "algorithms/lidar/loam/residuals.hpp"
 
-#include "algorithms/kiss/spread.hpp"
+#include "algorithms/lidar/spread.hpp"
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
+
+using lidar::skew;
+using lidar::Spread;
+using lidar::spread_of;
 namespace {
 
 std::optional<Spread> spread(const std::vector<Eigen::Vector3d>& points) {
@@ -48,4 +52,4 @@ double plane_residual(const Plane& plane, const Eigen::Vector3d& q, Eigen::Matri
     return plane.normal.dot(q) + plane.d;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

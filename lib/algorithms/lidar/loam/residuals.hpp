@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 struct Line {
     Eigen::Vector3d point, direction;
@@ -29,4 +29,4 @@ std::optional<Plane> fit_plane(const std::vector<Eigen::Vector3d>& points, doubl
 Eigen::Vector3d line_residual(const Line& line, const Eigen::Vector3d& q, Eigen::Matrix<double, 3, 6>* J);
 double plane_residual(const Plane& plane, const Eigen::Vector3d& q, Eigen::Matrix<double, 1, 6>* J);
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

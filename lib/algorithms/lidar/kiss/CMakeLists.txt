@@ -1,9 +1,7 @@
-# kiss (KISS-ICP) and the LiDAR front end shared with loam and the PCL baselines.
+# kiss (KISS-ICP) on the LiDAR front end of ../.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 target_sources(slam_algorithms PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/se3.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/preprocess.cpp ${CMAKE_CURRENT_SOURCE_DIR}/voxel_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_threshold.cpp ${CMAKE_CURRENT_SOURCE_DIR}/registration.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/odometry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/kiss.cpp)
 target_link_libraries(slam_algorithms PUBLIC Eigen3::Eigen TBB::tbb)

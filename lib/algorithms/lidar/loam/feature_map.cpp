@@ -1,9 +1,12 @@
-#include "algorithms/loam/feature_map.hpp"
+#include "algorithms/lidar/loam/feature_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
+
+using lidar::Voxel;
+using lidar::voxel_of;
 
 void FeatureMap::update(const std::vector<Eigen::Vector3d>& world_points, const Eigen::Vector3d& origin) {
     for (const Eigen::Vector3d& p : world_points)
@@ -51,4 +54,4 @@ void FeatureMap::clear() {
     filled_.clear();
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -1,11 +1,11 @@
-#include "algorithms/loam/rings.hpp"
+#include "algorithms/lidar/loam/rings.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 namespace {
 
 double elevation_deg(const Eigen::Vector3d& p) {
@@ -41,7 +41,7 @@ std::vector<std::uint16_t> rings_by_clustering(const std::vector<Eigen::Vector3d
 
 } // namespace
 
-std::vector<std::uint16_t> assign_rings(const Scan& scan, const RingSpec& spec) {
+std::vector<std::uint16_t> assign_rings(const lidar::Scan& scan, const RingSpec& spec) {
     const bool has_field =
         std::any_of(scan.rings.begin(), scan.rings.end(), [](std::uint16_t r) { return r > 0; });
     if (spec.use_field && has_field && scan.rings.size() == scan.points.size()) return scan.rings;
@@ -72,4 +72,4 @@ std::vector<std::vector<std::size_t>> ring_lines(const std::vector<Eigen::Vector
     return lines;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -1,10 +1,21 @@
-#include "algorithms/loam/odometry.hpp"
+#include "algorithms/lidar/loam/odometry.hpp"
 
-#include "algorithms/kiss/preprocess.hpp"
+#include "algorithms/lidar/preprocess.hpp"
 
 #include <string>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
+
+using lidar::deskewed;
+using lidar::mid_time;
+using lidar::range_filter;
+using lidar::Scan;
+using lidar::se3_exp;
+using lidar::se3_log;
+using lidar::Tracked;
+using lidar::transformed;
+using lidar::Vector6d;
+using lidar::voxel_downsample;
 
 LoamOdometry::LoamOdometry(LoamConfig config)
     : config_(config), edge_map_(config.edge_voxel, config.map_cell, config.max_range),
@@ -103,4 +114,4 @@ Tracked LoamOdometry::track(const Scan& input) {
     return out;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

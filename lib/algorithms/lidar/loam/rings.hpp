@@ -9,12 +9,12 @@
 //    about 1/3 and 1/2 degree spacing: neighbouring lasers can share a ring);
 //  - otherwise by clustering: elevations sorted, a new ring wherever two consecutive ones differ by more
 //    than `gap_deg`.
-#include "algorithms/kiss/frame.hpp"
+#include "algorithms/lidar/frame.hpp"
 
 #include <cstdint>
 #include <vector>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 struct RingSpec {
     std::uint32_t beams = 0; // 0: unknown
@@ -24,10 +24,10 @@ struct RingSpec {
 };
 
 /// One ring number per point (see above).
-std::vector<std::uint16_t> assign_rings(const Scan& scan, const RingSpec& spec);
+std::vector<std::uint16_t> assign_rings(const lidar::Scan& scan, const RingSpec& spec);
 
 /// The point indices of each ring, ordered by azimuth atan2(y, x); empty rings are left out.
 std::vector<std::vector<std::size_t>> ring_lines(const std::vector<Eigen::Vector3d>& points,
                                                  const std::vector<std::uint16_t>& rings);
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -3,10 +3,10 @@
 // kiss), predicted with a constant velocity and registered by PCL either to a voxel-filtered local map of
 // the scans so far (target=map, the default) or to the previous scan alone (target=frame).
 // PCL headers stay in this file.
-#include "algorithms/kiss/frame.hpp"
-#include "algorithms/kiss/motion_model.hpp"
-#include "algorithms/kiss/preprocess.hpp"
-#include "algorithms/kiss/voxel_map.hpp"
+#include "algorithms/lidar/frame.hpp"
+#include "algorithms/lidar/motion_model.hpp"
+#include "algorithms/lidar/preprocess.hpp"
+#include "algorithms/lidar/voxel_map.hpp"
 #include "cli/cli.hpp"
 #include "run/registry.hpp"
 
@@ -17,7 +17,7 @@
 
 #include <stdexcept>
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::pcl_baselines {
 namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
@@ -159,4 +159,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::pcl_baselines

@@ -4,12 +4,12 @@
 // k nearest points of a query within a given distance. The points live in a hash of cells of edge
 // `cell_size`; a search visits the cells overlapping the cube around the query (at most 8 while the distance
 // is at most half a cell).
-#include "algorithms/kiss/preprocess.hpp"
+#include "algorithms/lidar/preprocess.hpp"
 
 #include <unordered_map>
 #include <unordered_set>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 class FeatureMap {
   public:
@@ -29,8 +29,8 @@ class FeatureMap {
 
   private:
     double filter_size_, cell_size_, radius_;
-    std::unordered_map<Voxel, std::vector<Eigen::Vector3d>, VoxelHash> cells_;
-    std::unordered_set<Voxel, VoxelHash> filled_; // filter voxels holding a point
+    std::unordered_map<lidar::Voxel, std::vector<Eigen::Vector3d>, lidar::VoxelHash> cells_;
+    std::unordered_set<lidar::Voxel, lidar::VoxelHash> filled_; // filter voxels holding a point
 };
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -1,10 +1,21 @@
-#include "algorithms/kiss/odometry.hpp"
+#include "algorithms/lidar/kiss/odometry.hpp"
 
-#include "algorithms/kiss/preprocess.hpp"
+#include "algorithms/lidar/preprocess.hpp"
 
 #include <string>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::kiss {
+
+using lidar::deskewed;
+using lidar::gather;
+using lidar::mid_time;
+using lidar::range_filter;
+using lidar::Scan;
+using lidar::se3_exp;
+using lidar::se3_log;
+using lidar::Tracked;
+using lidar::transformed;
+using lidar::voxel_downsample_indices;
 
 KissOdometry::KissOdometry(KissConfig config)
     : config_(config), map_(config.voxel_size(), config.max_range, config.max_points_per_voxel),
@@ -85,4 +96,4 @@ Tracked KissOdometry::track(const Scan& input) {
     return out;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::kiss

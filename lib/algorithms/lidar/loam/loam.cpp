@@ -1,10 +1,17 @@
 // loam: LOAM-style LiDAR odometry and mapping (odometry.hpp), one LiDAR in, T_world_body per scan out.
-#include "algorithms/loam/odometry.hpp"
+#include "algorithms/lidar/loam/odometry.hpp"
 #include "cli/cli.hpp"
 #include "run/registry.hpp"
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::loam {
 namespace {
+
+// The registration below still names these lidar:: (their namespace before the family layout).
+namespace lidar {
+using algorithms::lidar::make_lidar_algorithm;
+using loam::LoamConfig;
+using loam::LoamOdometry;
+} // namespace lidar
 
 SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
     .name = "loam",
@@ -75,4 +82,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::loam

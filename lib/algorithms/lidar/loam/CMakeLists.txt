@@ -1,8 +1,4 @@
-# loam (LOAM-style feature odometry). It builds on the LiDAR front end in ../kiss (frame, preprocess,
-# motion model, SE(3)), so SLAMFUSE_ALGORITHMS must name kiss too.
-if(SLAMFUSE_ALGORITHMS AND NOT "kiss" IN_LIST SLAMFUSE_ALGORITHMS)
-  message(FATAL_ERROR "lib/algorithms/loam needs the LiDAR front end of lib/algorithms/kiss: add kiss to SLAMFUSE_ALGORITHMS")
-endif()
+# loam (LOAM-style feature odometry) on the LiDAR front end of ../.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 target_sources(slam_algorithms PRIVATE

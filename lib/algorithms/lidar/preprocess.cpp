@@ -1,4 +1,4 @@
-#include "algorithms/kiss/preprocess.hpp"
+#include "algorithms/lidar/preprocess.hpp"
 
 #include <algorithm>
 #include <unordered_set>

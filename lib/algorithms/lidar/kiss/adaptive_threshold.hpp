@@ -7,7 +7,7 @@
 // sample); the registration takes correspondences within 3 sigma and a Geman-McClure scale of sigma / 3.
 #include <Eigen/Geometry>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::kiss {
 
 class AdaptiveThreshold {
   public:
@@ -24,4 +24,4 @@ class AdaptiveThreshold {
     long count_ = 0;
 };
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::kiss

@@ -1,14 +1,18 @@
-#include "algorithms/loam/registration.hpp"
+#include "algorithms/lidar/loam/registration.hpp"
 
-#include "algorithms/kiss/normal_equations.hpp"
-#include "algorithms/loam/residuals.hpp"
+#include "algorithms/lidar/normal_equations.hpp"
+#include "algorithms/lidar/loam/residuals.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
+
+using lidar::NormalEquations;
+using lidar::se3_exp;
+using lidar::Vector6d;
 namespace {
 
 struct Linearised {
@@ -89,4 +93,4 @@ RegistrationResult register_features(const Features& features, const FeatureMap&
     return result;
 }
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -5,7 +5,7 @@
 // points, covariance eigenvalues l0 <= l1 <= l2 with l0 < 0.01 l1 and sqrt(l0) < voxel_size / 20): the
 // registration measures matches in such voxels along the normal only (docs/algorithms-lidar.md, "flat
 // ground").
-#include "algorithms/kiss/preprocess.hpp"
+#include "algorithms/lidar/preprocess.hpp"
 
 #include <optional>
 #include <unordered_map>

@@ -4,9 +4,9 @@
 // max_distance, residual r = p - q, Jacobian of a left perturbation exp(dx) T: J = [I, -[p]x]; the
 // Geman-McClure weight w = k^2 / (k + |r|^2)^2 (k = kernel scale) down-weights large residuals. The normal
 // equations sum_i J^T w J dx = -sum_i J^T w r are accumulated in parallel over points (TBB).
-#include "algorithms/kiss/voxel_map.hpp"
+#include "algorithms/lidar/voxel_map.hpp"
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::kiss {
 
 struct IcpSettings {
     double max_distance = 6.0;
@@ -24,7 +24,7 @@ struct IcpResult {
 };
 
 /// Registers `source` (sensor frame) to the map starting from `initial`.
-IcpResult register_scan(const std::vector<Eigen::Vector3d>& source, const VoxelMap& map,
+IcpResult register_scan(const std::vector<Eigen::Vector3d>& source, const lidar::VoxelMap& map,
                         const Eigen::Isometry3d& initial, const IcpSettings& settings);
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::kiss

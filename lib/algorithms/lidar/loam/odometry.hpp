@@ -5,14 +5,14 @@
 // planar features (features.hpp, then voxel-filtered), prediction by the constant-velocity model,
 // point-to-line / point-to-plane Gauss-Newton against the local edge and plane maps (registration.hpp),
 // then the features join the maps (feature_map.hpp) and the motion model takes the pose.
-#include "algorithms/kiss/frame.hpp"
-#include "algorithms/kiss/motion_model.hpp"
-#include "algorithms/loam/feature_map.hpp"
-#include "algorithms/loam/features.hpp"
-#include "algorithms/loam/registration.hpp"
-#include "algorithms/loam/rings.hpp"
+#include "algorithms/lidar/frame.hpp"
+#include "algorithms/lidar/motion_model.hpp"
+#include "algorithms/lidar/loam/feature_map.hpp"
+#include "algorithms/lidar/loam/features.hpp"
+#include "algorithms/lidar/loam/registration.hpp"
+#include "algorithms/lidar/loam/rings.hpp"
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 struct LoamConfig {
     double max_range = 100.0; // metres; also the radius of the local map around the sensor
@@ -31,10 +31,10 @@ struct LoamConfig {
     int lost_before_restart = 3;  // consecutive lost scans after which a new map starts
 };
 
-class LoamOdometry final : public Odometry {
+class LoamOdometry final : public lidar::Odometry {
   public:
     explicit LoamOdometry(LoamConfig config);
-    Tracked track(const Scan& scan) override;
+    lidar::Tracked track(const lidar::Scan& scan) override;
 
   private:
     void restart(const Eigen::Isometry3d& pose, const Features& features, double stamp);
@@ -42,9 +42,9 @@ class LoamOdometry final : public Odometry {
 
     LoamConfig config_;
     FeatureMap edge_map_, plane_map_;
-    MotionModel motion_;
+    lidar::MotionModel motion_;
     bool has_velocity_ = false; // a scan was registered since the last (re)start
     int lost_in_row_ = 0;
 };
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -4,12 +4,12 @@
 // and again at 1.5 v (to register), predict the pose with the constant velocity, register point-to-point
 // against the voxel map within the adaptive threshold, update the threshold and the map.
 // One real parameter, max_range; v = max_range / 100 and the rest follow the paper's constants.
-#include "algorithms/kiss/adaptive_threshold.hpp"
-#include "algorithms/kiss/frame.hpp"
-#include "algorithms/kiss/motion_model.hpp"
-#include "algorithms/kiss/registration.hpp"
+#include "algorithms/lidar/kiss/adaptive_threshold.hpp"
+#include "algorithms/lidar/frame.hpp"
+#include "algorithms/lidar/motion_model.hpp"
+#include "algorithms/lidar/kiss/registration.hpp"
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::kiss {
 
 struct KissConfig {
     double max_range = 100.0;
@@ -24,19 +24,19 @@ struct KissConfig {
     int lost_before_restart = 3;   // consecutive lost scans after which a new map starts
 };
 
-class KissOdometry final : public Odometry {
+class KissOdometry final : public lidar::Odometry {
   public:
     explicit KissOdometry(KissConfig config);
-    Tracked track(const Scan& scan) override;
+    lidar::Tracked track(const lidar::Scan& scan) override;
 
   private:
     void restart(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& map_points, double stamp);
 
     KissConfig config_;
-    VoxelMap map_;
+    lidar::VoxelMap map_;
     AdaptiveThreshold threshold_;
-    MotionModel motion_;
+    lidar::MotionModel motion_;
     int lost_in_row_ = 0;
 };
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::kiss

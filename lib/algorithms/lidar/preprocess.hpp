@@ -1,6 +1,6 @@
 #pragma once
 // Scan preprocessing shared by the LiDAR methods: range filter, motion compensation, voxel subsampling.
-#include "algorithms/kiss/frame.hpp"
+#include "algorithms/lidar/frame.hpp"
 #include "algorithms/kiss/se3.hpp"
 
 #include <vector>

@@ -1,4 +1,4 @@
-#include "algorithms/kiss/frame.hpp"
+#include "algorithms/lidar/frame.hpp"
 
 #include "stream/reader.hpp"
 

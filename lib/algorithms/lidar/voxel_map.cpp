@@ -1,6 +1,6 @@
-#include "algorithms/kiss/voxel_map.hpp"
+#include "algorithms/lidar/voxel_map.hpp"
 
-#include "algorithms/kiss/spread.hpp"
+#include "algorithms/lidar/spread.hpp"
 
 #include <limits>
 #include <unordered_set>

@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 struct FeatureConfig {
     int sectors = 6;
@@ -49,4 +49,4 @@ struct Features {
 Features extract_features(const std::vector<Eigen::Vector3d>& points,
                           const std::vector<std::vector<std::size_t>>& lines, const FeatureConfig& config);
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

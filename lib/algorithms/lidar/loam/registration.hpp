@@ -7,10 +7,10 @@
 // plane to them and keeps the fits that are line- or plane-like; the normal equations, summed in parallel
 // (TBB), carry a Huber weight w = min(1, huber / |e|). Iterations end when |dx| < convergence or after
 // max_iterations; correspondences are found again every iteration.
-#include "algorithms/loam/feature_map.hpp"
-#include "algorithms/loam/features.hpp"
+#include "algorithms/lidar/loam/feature_map.hpp"
+#include "algorithms/lidar/loam/features.hpp"
 
-namespace slamfuse::algorithms::lidar {
+namespace slamfuse::algorithms::loam {
 
 struct RegistrationSettings {
     std::size_t neighbours = 5;
@@ -35,4 +35,4 @@ RegistrationResult register_features(const Features& features, const FeatureMap&
                                      const FeatureMap& planes, const Eigen::Isometry3d& initial,
                                      const RegistrationSettings& settings);
 
-} // namespace slamfuse::algorithms::lidar
+} // namespace slamfuse::algorithms::loam

@@ -1,0 +1,8 @@
+# The LiDAR front end shared by kiss, loam and the PCL baselines: scans and the slam-run adapter (frame),
+# preprocessing, deskewing, the voxel map, the constant-velocity motion model, normal equations and the
+# spread of points. SE(3) is still compiled from lib/algorithms/kiss/se3.cpp.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_sources(slam_algorithms PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/../kiss/se3.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/preprocess.cpp ${CMAKE_CURRENT_SOURCE_DIR}/voxel_map.cpp)
+target_link_libraries(slam_algorithms PUBLIC slam_geometry Eigen3::Eigen)
