@@ -4,5 +4,6 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_sources(slam_algorithms PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/../kiss/se3.cpp ${CMAKE_CURRENT_SOURCE_DIR}/frame.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/preprocess.cpp ${CMAKE_CURRENT_SOURCE_DIR}/voxel_map.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/preprocess.cpp ${CMAKE_CURRENT_SOURCE_DIR}/deskew.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/voxel_map.cpp)
 target_link_libraries(slam_algorithms PUBLIC slam_geometry Eigen3::Eigen)

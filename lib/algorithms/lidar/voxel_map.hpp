@@ -5,9 +5,12 @@
 // points, covariance eigenvalues l0 <= l1 <= l2 with l0 < 0.01 l1 and sqrt(l0) < voxel_size / 20): the
 // registration measures matches in such voxels along the normal only (docs/algorithms-lidar.md, "flat
 // ground").
-#include "algorithms/lidar/preprocess.hpp"
+#include "algorithms/lidar/voxel.hpp"
+
+#include <Eigen/Geometry>
 
 #include <optional>
+#include <vector>
 #include <unordered_map>
 
 namespace slamfuse::algorithms::lidar {

@@ -1,5 +1,6 @@
 #include "algorithms/lidar/kiss/odometry.hpp"
 
+#include "algorithms/lidar/deskew.hpp"
 #include "algorithms/lidar/preprocess.hpp"
 
 #include <string>

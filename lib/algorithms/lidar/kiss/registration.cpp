@@ -1,6 +1,7 @@
 #include "algorithms/lidar/kiss/registration.hpp"
 
 #include "algorithms/lidar/normal_equations.hpp"
+#include "algorithms/lidar/preprocess.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -4,10 +4,11 @@
 // k nearest points of a query within a given distance. The points live in a hash of cells of edge
 // `cell_size`; a search visits the cells overlapping the cube around the query (at most 8 while the distance
 // is at most half a cell).
-#include "algorithms/lidar/preprocess.hpp"
+#include "algorithms/lidar/voxel.hpp"
 
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 namespace slamfuse::algorithms::loam {
 

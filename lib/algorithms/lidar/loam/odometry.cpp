@@ -1,5 +1,6 @@
 #include "algorithms/lidar/loam/odometry.hpp"
 
+#include "algorithms/lidar/deskew.hpp"
 #include "algorithms/lidar/preprocess.hpp"
 
 #include <string>

@@ -10,6 +10,8 @@
 #include "algorithms/lidar/loam/feature_map.hpp"
 #include "algorithms/lidar/loam/features.hpp"
 
+#include <Eigen/Geometry>
+
 namespace slamfuse::algorithms::loam {
 
 struct RegistrationSettings {
