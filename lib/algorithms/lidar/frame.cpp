@@ -1,5 +1,6 @@
 #include "algorithms/lidar/frame.hpp"
 
+#include "geometry/se3.hpp"
 #include "stream/reader.hpp"
 
 #include <cmath>
@@ -8,13 +9,8 @@
 namespace slamfuse::algorithms::lidar {
 namespace {
 
-Eigen::Isometry3d to_eigen(const stream::Pose& p) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(p.q[3], p.q[0], p.q[1], p.q[2]).normalized().toRotationMatrix();
-    T.translation() = Eigen::Vector3d(p.t[0], p.t[1], p.t[2]);
-    return T;
-}
-
+// Unlike geometry::to_stream, Eigen's quaternion of the rotation as it comes, not normalised once more: that
+// would move the last bit of some poses (the output stays bit-identical to before the family layout).
 stream::Pose to_stream(const Eigen::Isometry3d& T) {
     const Eigen::Quaterniond q(T.linear());
     const Eigen::Vector3d t = T.translation();
@@ -31,7 +27,7 @@ class LidarAlgorithm final : public run::Algorithm {
             throw std::invalid_argument("the stream describes " + std::to_string(sensors.size()) +
                                         " LiDARs; this method takes exactly one");
         const stream::SensorInfo& lidar = sensors.begin()->second;
-        T_body_sensor_ = to_eigen(lidar.T_body_sensor);
+        T_body_sensor_ = geometry::from_stream(lidar.T_body_sensor);
         correction_deg_ = vertical_correction_for(lidar, correction_param_);
         odometry_ = factory_(lidar);
     }
