@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 
 #include <optional>
-#include <vector>
 #include <unordered_map>
+#include <vector>
 
 namespace slamfuse::algorithms::lidar {
 

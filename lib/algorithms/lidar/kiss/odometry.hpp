@@ -4,10 +4,10 @@
 // and again at 1.5 v (to register), predict the pose with the constant velocity, register point-to-point
 // against the voxel map within the adaptive threshold, update the threshold and the map.
 // One real parameter, max_range; v = max_range / 100 and the rest follow the paper's constants.
-#include "algorithms/lidar/kiss/adaptive_threshold.hpp"
 #include "algorithms/lidar/frame.hpp"
-#include "algorithms/lidar/motion_model.hpp"
+#include "algorithms/lidar/kiss/adaptive_threshold.hpp"
 #include "algorithms/lidar/kiss/registration.hpp"
+#include "algorithms/lidar/motion_model.hpp"
 
 namespace slamfuse::algorithms::kiss {
 

@@ -6,11 +6,11 @@
 // point-to-line / point-to-plane Gauss-Newton against the local edge and plane maps (registration.hpp),
 // then the features join the maps (feature_map.hpp) and the motion model takes the pose.
 #include "algorithms/lidar/frame.hpp"
-#include "algorithms/lidar/motion_model.hpp"
 #include "algorithms/lidar/loam/feature_map.hpp"
 #include "algorithms/lidar/loam/features.hpp"
 #include "algorithms/lidar/loam/registration.hpp"
 #include "algorithms/lidar/loam/rings.hpp"
+#include "algorithms/lidar/motion_model.hpp"
 
 namespace slamfuse::algorithms::loam {
 

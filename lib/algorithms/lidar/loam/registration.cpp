@@ -1,7 +1,7 @@
 #include "algorithms/lidar/loam/registration.hpp"
 
-#include "algorithms/lidar/normal_equations.hpp"
 #include "algorithms/lidar/loam/residuals.hpp"
+#include "algorithms/lidar/normal_equations.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
