@@ -1,9 +1,9 @@
-// orb's undistortion of a radtan camera (camera.cpp): the remap that make_mono_rig builds reads each
-// undistorted pixel from where the distortion formula (radtan.hpp, written out from its definition) puts
-// it in the raw image.
+// orb's undistortion of a radtan camera (camera.cpp, through lib/algorithms/camera/undistortion.cpp): the
+// remap that make_mono_rig builds reads each undistorted pixel from where the distortion formula (radtan.hpp,
+// written out from its definition) puts it in the raw image.
 #include "radtan.hpp"
 
-#include "algorithms/orb/camera.hpp"
+#include "algorithms/camera/orb/camera.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -16,7 +16,7 @@ TEST_CASE("orb undistorts a radtan camera as the distortion formula says") {
     // u_d = 500 x_d + 320 = 590.547968, v_d = 480 y_d + 240 = 240.1728.
     CHECK(d.distort(620, 240)[0] == doctest::Approx(590.547968).epsilon(1e-9));
     CHECK(d.distort(620, 240)[1] == doctest::Approx(240.1728).epsilon(1e-9));
-    const slamfuse::orb::MonoRig rig = slamfuse::orb::make_mono_rig(d.camera());
+    const slamfuse::algorithms::orb::MonoRig rig = slamfuse::algorithms::orb::make_mono_rig(d.camera());
     CHECK(rig.camera.fx == 500); // the undistorted image keeps K
     CHECK(rig.camera.cy == 240);
     slamfuse::test::check_undistortion(
@@ -27,12 +27,20 @@ TEST_CASE("orb leaves an undistorted camera alone") {
     const Radtan d;
     slamfuse::stream::SensorInfo none = d.camera();
     none.distortion_model = "none";
-    CHECK(slamfuse::orb::make_mono_rig(none).undistort.map1.empty());
+    CHECK(slamfuse::algorithms::orb::make_mono_rig(none).undistort.map1.empty());
     none.distortion_model = "radtan";
     none.distortion = {0, 0, 0, 0};
-    CHECK(slamfuse::orb::make_mono_rig(none).undistort.map1.empty());
+    CHECK(slamfuse::algorithms::orb::make_mono_rig(none).undistort.map1.empty());
     none.distortion_model = "equidistant";
-    CHECK_THROWS_WITH_AS(slamfuse::orb::make_mono_rig(none),
-                         doctest::Contains("distortion model 'equidistant' is not supported"),
-                         std::invalid_argument);
+    CHECK(slamfuse::algorithms::orb::make_mono_rig(none).undistort.map1.empty());
+    none.distortion_model = "division";
+    CHECK_THROWS_WITH_AS(slamfuse::algorithms::orb::make_mono_rig(none),
+                         doctest::Contains("unknown distortion model 'division'"), std::invalid_argument);
+}
+
+TEST_CASE("orb undistorts an equidistant (fisheye) camera") {
+    slamfuse::stream::SensorInfo fisheye = Radtan().camera();
+    fisheye.distortion_model = "equidistant";
+    fisheye.distortion = {-0.013, 0.021, -0.017, 0.005};
+    CHECK_FALSE(slamfuse::algorithms::orb::make_mono_rig(fisheye).undistort.map1.empty());
 }

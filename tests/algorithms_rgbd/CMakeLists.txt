@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 set(rgbd_tests test_rgbd.cpp)
 set(rgbd_libs slam_stream nlohmann_json::nlohmann_json)
-# The undistortion unit test calls the RGB-D front end directly (when rgbd_odometry or kinfu is built);
+# The undistortion unit test calls the RGB-D front end (lib/algorithms/camera/) directly (when rgbd_odometry or kinfu is built);
 # the distortion formula it checks against is shared with orb's test.
 if(NOT SLAMFUSE_ALGORITHMS OR "rgbd_odometry" IN_LIST SLAMFUSE_ALGORITHMS OR "kinfu" IN_LIST SLAMFUSE_ALGORITHMS)
   list(APPEND rgbd_tests test_undistort.cpp)

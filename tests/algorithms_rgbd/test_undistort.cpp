@@ -1,9 +1,9 @@
-// The RGB-D front end's undistortion (rgbd_frames.cpp, shared by rgbd-odometry and kinfu): its remap tables
-// read each undistorted pixel from where the distortion formula (tests/algorithms_orb/radtan.hpp, written
-// out from its definition) puts it in the raw image.
+// The RGB-D front end's undistortion (lib/algorithms/camera/, shared by rgbd-odometry and kinfu): its remap
+// tables read each undistorted pixel from where the distortion formula (tests/algorithms_orb/radtan.hpp,
+// written out from its definition) puts it in the raw image.
 #include "radtan.hpp"
 
-#include "algorithms/rgbd_odometry/rgbd_frames.hpp"
+#include "algorithms/camera/rgbd_frames.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -27,28 +27,23 @@ std::map<std::uint16_t, stream::SensorInfo> rgbd_sensors(const stream::SensorInf
 
 TEST_CASE("the RGB-D front end undistorts a radtan camera as the distortion formula says") {
     const Radtan d;
-    const algorithms::rgbd::RgbdCamera c = algorithms::rgbd::describe_rgbd(rgbd_sensors(d.camera()));
-    REQUIRE_FALSE(c.undistort_x.empty());
+    const algorithms::camera::RgbdCamera c = algorithms::camera::describe_rgbd(rgbd_sensors(d.camera()));
+    REQUIRE_FALSE(c.undistort.map1.empty());
     CHECK(c.fx == 500);
     test::check_undistortion(
-        d,
-        [&](const cv::Mat& raw) {
-            cv::Mat out;
-            cv::remap(raw, out, c.undistort_x, c.undistort_y, cv::INTER_LINEAR);
-            return out;
-        },
+        d, [&](const cv::Mat& raw) { return c.undistort.apply(raw, cv::INTER_LINEAR); },
         0.05); // remap interpolates at 1/32 pixel even with float maps
 }
 
 TEST_CASE("the RGB-D front end refuses unusable distortion descriptions") {
     stream::SensorInfo cam = Radtan().camera();
     cam.distortion = {0.1, 0.01, 0.001};
-    CHECK_THROWS_WITH_AS(algorithms::rgbd::describe_rgbd(rgbd_sensors(cam)),
+    CHECK_THROWS_WITH_AS(algorithms::camera::describe_rgbd(rgbd_sensors(cam)),
                          doctest::Contains("radtan distortion needs 4 or 5 coefficients"),
                          std::invalid_argument);
     cam.distortion_model = "division";
-    CHECK_THROWS_WITH_AS(algorithms::rgbd::describe_rgbd(rgbd_sensors(cam)),
+    CHECK_THROWS_WITH_AS(algorithms::camera::describe_rgbd(rgbd_sensors(cam)),
                          doctest::Contains("unknown distortion model 'division'"), std::invalid_argument);
     cam.distortion_model = "none";
-    CHECK(algorithms::rgbd::describe_rgbd(rgbd_sensors(cam)).undistort_x.empty());
+    CHECK(algorithms::camera::describe_rgbd(rgbd_sensors(cam)).undistort.map1.empty());
 }

@@ -1,49 +1,19 @@
-#include "algorithms/rgbd_odometry/rgbd_frames.hpp"
+#include "algorithms/camera/rgbd_frames.hpp"
 
 #include "geometry/se3.hpp"
 #include "stream/opencv.hpp"
 #include "stream/reader.hpp"
 
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace slamfuse::algorithms::rgbd {
+namespace slamfuse::algorithms::camera {
 namespace {
 
 std::string size_text(std::uint32_t w, std::uint32_t h) {
     return std::to_string(w) + "x" + std::to_string(h);
-}
-
-bool all_zero(const std::vector<double>& v) {
-    for (double x : v)
-        if (x != 0) return false;
-    return true;
-}
-
-/// Remap tables that undo the described distortion (K kept), or empty ones when there is none.
-void undistortion(const stream::SensorInfo& cam, RgbdCamera& c) {
-    const std::string& model = cam.distortion_model;
-    if (model.empty() || model == "none" || all_zero(cam.distortion)) return;
-    const cv::Mat d(cam.distortion, true);
-    const cv::Size size(c.width, c.height);
-    if (model == "radtan") {
-        if (cam.distortion.size() < 4 || cam.distortion.size() > 5)
-            throw std::invalid_argument("camera '" + cam.name +
-                                        "': radtan distortion needs 4 or 5 coefficients, got " +
-                                        std::to_string(cam.distortion.size()));
-        cv::initUndistortRectifyMap(c.K, d, cv::Mat(), c.K, size, CV_32FC1, c.undistort_x, c.undistort_y);
-    } else if (model == "equidistant") {
-        if (cam.distortion.size() != 4)
-            throw std::invalid_argument("camera '" + cam.name +
-                                        "': equidistant distortion needs 4 coefficients");
-        cv::fisheye::initUndistortRectifyMap(c.K, d, cv::Mat::eye(3, 3, CV_64F), c.K, size, CV_32FC1,
-                                             c.undistort_x, c.undistort_y);
-    } else {
-        throw std::invalid_argument("camera '" + cam.name + "': unknown distortion model '" + model + "'");
-    }
 }
 
 class RgbdAlgorithm final : public run::Algorithm {
@@ -132,13 +102,6 @@ class RgbdAlgorithm final : public run::Algorithm {
         return stream::as_mat(image);
     }
 
-    cv::Mat undistort(const cv::Mat& in, int interpolation) const {
-        if (camera_.undistort_x.empty()) return in;
-        cv::Mat out;
-        cv::remap(in, out, camera_.undistort_x, camera_.undistort_y, interpolation, cv::BORDER_CONSTANT, 0);
-        return out;
-    }
-
     cv::Mat read_gray(const stream::Record& record) const {
         const stream::Image image = stream::decode<stream::Image>(record);
         const cv::Mat in = check_size(image, "the colour image");
@@ -160,7 +123,7 @@ class RgbdAlgorithm final : public run::Algorithm {
             throw std::invalid_argument("the colour image is " + stream::to_string(image.format) +
                                         ", not an 8/16-bit mono or RGB/BGR image");
         }
-        return undistort(gray, cv::INTER_LINEAR);
+        return camera_.undistort.apply(gray, cv::INTER_LINEAR);
     }
 
     cv::Mat read_depth(const stream::Record& record) const {
@@ -180,7 +143,7 @@ class RgbdAlgorithm final : public run::Algorithm {
             throw std::invalid_argument("the depth image is " + stream::to_string(image.format) +
                                         ", not depth16 or depth32f");
         }
-        return undistort(depth, cv::INTER_NEAREST);
+        return camera_.undistort.apply(depth, cv::INTER_NEAREST);
     }
 
     TrackerFactory factory_;
@@ -237,8 +200,8 @@ RgbdCamera describe_rgbd(const std::map<std::uint16_t, stream::SensorInfo>& sens
     c.width = static_cast<int>(cam.width);
     c.height = static_cast<int>(cam.height);
     c.fx = fx, c.fy = fy, c.cx = cx, c.cy = cy;
-    c.K = (cv::Mat_<double>(3, 3) << fx, 0, cx, 0, fy, cy, 0, 0, 1);
-    undistortion(cam, c);
+    c.K = camera_matrix(cam);
+    c.undistort = make_undistortion(cam, CV_32FC1);
     c.T_body_camera = geometry::from_stream(cam.T_body_sensor);
     return c;
 }
@@ -274,20 +237,4 @@ std::vector<run::SensorNeed> rgbd_sensor_needs() {
              "depth registered to that camera (depth16 with a scale, or depth32f)"}};
 }
 
-Eigen::Isometry3d to_eigen(const cv::Mat& Rt) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c)
-            T.matrix()(r, c) = Rt.at<double>(r, c);
-    return T;
-}
-
-cv::Mat to_cv(const Eigen::Isometry3d& T) {
-    cv::Mat Rt = cv::Mat::eye(4, 4, CV_64F);
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c)
-            Rt.at<double>(r, c) = T.matrix()(r, c);
-    return Rt;
-}
-
-} // namespace slamfuse::algorithms::rgbd
+} // namespace slamfuse::algorithms::camera

@@ -4,6 +4,7 @@
 // grey image and a depth map in metres. The adapter to run::Algorithm turns the tracker's answers into
 // poses (T_world_body, world = body at the first tracked frame) and events, the same way for both.
 // Include only inside these two algorithms: it pulls in OpenCV.
+#include "algorithms/camera/undistortion.hpp"
 #include "run/algorithm.hpp"
 
 #include <Eigen/Geometry>
@@ -14,15 +15,15 @@
 #include <optional>
 #include <string>
 
-namespace slamfuse::algorithms::rgbd {
+namespace slamfuse::algorithms::camera {
 
 /// A pinhole camera with its depth registered to it, as the sensor descriptions give it.
 struct RgbdCamera {
     std::uint16_t camera_id = 0, depth_id = 0;
     int width = 0, height = 0;
     double fx = 0, fy = 0, cx = 0, cy = 0;
-    cv::Mat K;                        // 3x3 CV_64F
-    cv::Mat undistort_x, undistort_y; // remap tables when the camera has distortion; empty otherwise
+    cv::Mat K;              // 3x3 CV_64F
+    Undistortion undistort; // float remap tables (CV_32FC1) when the camera has distortion
     Eigen::Isometry3d T_body_camera = Eigen::Isometry3d::Identity();
 };
 
@@ -65,8 +66,4 @@ std::unique_ptr<run::Algorithm> make_rgbd_algorithm(TrackerFactory factory);
 /// The sensors both algorithms declare.
 std::vector<run::SensorNeed> rgbd_sensor_needs();
 
-/// 4x4 CV_64F <-> Eigen.
-Eigen::Isometry3d to_eigen(const cv::Mat& Rt);
-cv::Mat to_cv(const Eigen::Isometry3d& T);
-
-} // namespace slamfuse::algorithms::rgbd
+} // namespace slamfuse::algorithms::camera

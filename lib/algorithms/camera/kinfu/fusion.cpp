@@ -1,4 +1,6 @@
-#include "algorithms/kinfu/fusion.hpp"
+#include "algorithms/camera/kinfu/fusion.hpp"
+
+#include "algorithms/camera/cv_pose.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -6,18 +8,19 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace slamfuse::algorithms::rgbd {
+namespace slamfuse::algorithms::kinfu {
+
+using camera::from_cv;
+using camera::RgbdCamera;
+using camera::RgbdFrame;
+using camera::to_cv;
+using camera::to_cv_float;
+using camera::Tracked;
+using camera::unusable_reason;
+
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-
-cv::Matx44f to_matx(const Eigen::Isometry3d& T) {
-    cv::Matx44f m;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c)
-            m(r, c) = static_cast<float>(T.matrix()(r, c));
-    return m;
-}
 
 /// Median of the valid depth (0 when there is none).
 float median_depth(const cv::Mat& depth) {
@@ -65,7 +68,7 @@ Fusion::Fusion(const FusionConfig& config, const RgbdCamera& camera)
 }
 
 void Fusion::integrate(const cv::Mat& depth, const Eigen::Isometry3d& T_world_camera) {
-    volume_->integrate(depth, 1.0f, to_matx(T_world_camera), intr_);
+    volume_->integrate(depth, 1.0f, to_cv_float(T_world_camera), intr_);
     ++fused_;
 }
 
@@ -94,7 +97,7 @@ Tracked Fusion::track(const RgbdFrame& frame) {
         T_world_volume_ = T_world_last_ * T_camera_volume;
         const float voxel = static_cast<float>(s / config_.resolution);
         volume_ =
-            cv::kinfu::makeVolume(cv::kinfu::VolumeType::TSDF, voxel, to_matx(T_world_volume_), 0.25f,
+            cv::kinfu::makeVolume(cv::kinfu::VolumeType::TSDF, voxel, to_cv_float(T_world_volume_), 0.25f,
                                   static_cast<float>(config_.trunc_dist), config_.max_weight,
                                   static_cast<float>(config_.max_depth), cv::Vec3i::all(config_.resolution));
         integrate(depth, T_world_last_);
@@ -112,7 +115,7 @@ Tracked Fusion::track(const RgbdFrame& frame) {
     // The model seen from the last pose: raycast points in that camera's frame, whose z is a depth map;
     // tracking at pyramid level track_level (every 2^level-th pixel of the frame's depth).
     cv::Mat points, normals;
-    volume_->raycast(to_matx(T_world_last_), track_intr_, track_size_, points, normals);
+    volume_->raycast(to_cv_float(T_world_last_), track_intr_, track_size_, points, normals);
     cv::Mat channels[4];
     cv::split(points, channels);
     cv::Mat model = channels[2]; // NaN where the ray met no surface
@@ -135,7 +138,7 @@ Tracked Fusion::track(const RgbdFrame& frame) {
         return lose(std::string("OpenCV ICP failed: ") + e.err);
     }
     if (!ok || Rt.empty() || !cv::checkRange(Rt)) return lose("ICP against the model did not converge");
-    Eigen::Isometry3d T_last_frame = to_eigen(Rt);
+    Eigen::Isometry3d T_last_frame = from_cv(Rt);
     if (!(T_last_frame.linear().transpose() * T_last_frame.linear()).isIdentity(1e-3))
         return lose("ICP against the model gave no rotation matrix");
     T_last_frame.linear() = Eigen::Quaterniond(T_last_frame.linear()).normalized().toRotationMatrix();
@@ -152,4 +155,4 @@ Tracked Fusion::track(const RgbdFrame& frame) {
     return out;
 }
 
-} // namespace slamfuse::algorithms::rgbd
+} // namespace slamfuse::algorithms::kinfu

@@ -9,11 +9,11 @@
 //     (cv::rgbd::ICPOdometry, frame as source, the raycast depth as destination, from the constant-velocity
 //     guess): Rt = T_last_frame, T_world_frame = T_world_last Rt.
 // World = the first camera; the volume is a cube of volume_size metres in front of it.
-#include "algorithms/rgbd_odometry/rgbd_frames.hpp"
+#include "algorithms/camera/rgbd_frames.hpp"
 
 #include <opencv2/rgbd.hpp>
 
-namespace slamfuse::algorithms::rgbd {
+namespace slamfuse::algorithms::kinfu {
 
 struct FusionConfig {
     double volume_size = 3.0;     // metres, edge of the cube
@@ -33,10 +33,10 @@ struct FusionConfig {
 
 void check(const FusionConfig& config);
 
-class Fusion final : public Tracker {
+class Fusion final : public camera::Tracker {
   public:
-    Fusion(const FusionConfig& config, const RgbdCamera& camera);
-    Tracked track(const RgbdFrame& frame) override;
+    Fusion(const FusionConfig& config, const camera::RgbdCamera& camera);
+    camera::Tracked track(const camera::RgbdFrame& frame) override;
 
   private:
     void integrate(const cv::Mat& depth, const Eigen::Isometry3d& T_world_camera);
@@ -54,4 +54,4 @@ class Fusion final : public Tracker {
     int lost_ = 0, fused_ = 0;
 };
 
-} // namespace slamfuse::algorithms::rgbd
+} // namespace slamfuse::algorithms::kinfu

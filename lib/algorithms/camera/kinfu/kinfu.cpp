@@ -1,10 +1,20 @@
 // kinfu: dense RGB-D fusion (fusion.hpp): depth registered to a camera in, T_world_body per frame out.
-#include "algorithms/kinfu/fusion.hpp"
+#include "algorithms/camera/kinfu/fusion.hpp"
 #include "cli/cli.hpp"
 #include "run/registry.hpp"
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::kinfu {
 namespace {
+
+// The registration below still names these rgbd:: (their namespace before the family layout).
+namespace rgbd {
+using camera::make_rgbd_algorithm;
+using camera::rgbd_sensor_needs;
+using camera::RgbdCamera;
+using kinfu::check;
+using kinfu::Fusion;
+using kinfu::FusionConfig;
+} // namespace rgbd
 
 SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
     .name = "kinfu",
@@ -52,4 +62,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::kinfu

@@ -1,11 +1,11 @@
-#include "algorithms/orb/bundle.hpp"
+#include "algorithms/camera/orb/bundle.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <map>
 #include <set>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 namespace {
 
@@ -147,4 +147,4 @@ int bundle_adjust(Map& map, const Pinhole& camera, const std::vector<double>& si
     return dropped;
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

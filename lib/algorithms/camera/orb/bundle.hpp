@@ -7,12 +7,12 @@
 // the third term where the observation has a depth (stereo, or RGB-D with a virtual baseline: bf is
 // fx times the baseline), under a Huber loss at the 95% chi-square bound (5.991 for 2, 7.815 for 3 terms).
 // Afterwards, observations beyond that bound are dropped from the map.
-#include "algorithms/orb/camera.hpp"
-#include "algorithms/orb/map.hpp"
+#include "algorithms/camera/orb/camera.hpp"
+#include "algorithms/camera/orb/map.hpp"
 
 #include <vector>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct BundleSettings {
     int window = 5;
@@ -25,4 +25,4 @@ struct BundleSettings {
 int bundle_adjust(Map& map, const Pinhole& camera, const std::vector<double>& sigma,
                   const BundleSettings& settings);
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,12 +1,13 @@
 #pragma once
 // The camera as orb sees it: a pinhole model after undistortion (and rectification for a stereo pair),
 // with the maps that produce such images from the raw ones.
+#include "algorithms/camera/undistortion.hpp"
 #include "stream/records.hpp"
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct Pinhole {
     double fx = 0, fy = 0, cx = 0, cy = 0;
@@ -22,16 +23,10 @@ struct Pinhole {
     }
 };
 
-/// Undistorts (and rectifies) one camera: remap with map1/map2 unless they are empty.
-struct Undistorter {
-    cv::Mat map1, map2;
-    cv::Mat apply(const cv::Mat& image, int interpolation) const;
-};
-
 /// A monocular or RGB-D camera: its pinhole model after undistortion, and T_body_camera.
 struct MonoRig {
     Pinhole camera;
-    Undistorter undistort;
+    camera::Undistortion undistort;
     Eigen::Isometry3d T_body_camera = Eigen::Isometry3d::Identity();
 };
 
@@ -40,16 +35,16 @@ struct MonoRig {
 struct StereoRig {
     Pinhole camera;
     double baseline = 0;
-    Undistorter left, right;
+    camera::Undistortion left, right;
     Eigen::Isometry3d T_body_camera = Eigen::Isometry3d::Identity();
 };
 
-/// Checks a camera description (pinhole, positive intrinsics and size, a known distortion model);
+/// Checks a camera description (pinhole, positive intrinsics and size, a usable distortion);
 /// throws std::invalid_argument naming what is unusable.
 void check_camera(const stream::SensorInfo& info);
 MonoRig make_mono_rig(const stream::SensorInfo& camera);
 /// Rectification (OpenCV's Bouguet, zero disparity at infinity) from both cameras' intrinsics,
-/// distortion and T_body_sensor.
+/// distortion (none or radtan) and T_body_sensor.
 StereoRig make_stereo_rig(const stream::SensorInfo& left, const stream::SensorInfo& right);
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,8 +1,8 @@
-#include "algorithms/orb/config.hpp"
+#include "algorithms/camera/orb/config.hpp"
 
 #include <stdexcept>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 Mode mode_from_string(const std::string& name) {
     if (name == "auto") return Mode::Auto;
@@ -26,4 +26,4 @@ std::string to_string(Mode mode) {
     return "?";
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

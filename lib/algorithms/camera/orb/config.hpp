@@ -2,7 +2,7 @@
 // Parameters of the orb visual odometry, with their defaults (slam-run --list shows them).
 #include <string>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 enum class Mode { Auto, Rgbd, Stereo, Mono };
 Mode mode_from_string(const std::string& name); // throws std::invalid_argument
@@ -40,4 +40,4 @@ struct OrbConfig {
     double init_parallax_deg = 1.0; // median parallax needed
 };
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,10 +1,10 @@
-#include "algorithms/orb/frame.hpp"
+#include "algorithms/camera/orb/frame.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 Extractor::Extractor(const OrbConfig& config)
     : config_(config),
@@ -128,4 +128,4 @@ void depth_from_stereo(Frame& left, const Frame& right, const cv::Mat& left_imag
     }
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

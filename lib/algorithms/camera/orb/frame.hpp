@@ -1,13 +1,13 @@
 #pragma once
 // One image's ORB features, with a depth per keypoint when the sensors give one (RGB-D depth image, or a
 // match in the right image of a rectified stereo pair).
-#include "algorithms/orb/camera.hpp"
-#include "algorithms/orb/config.hpp"
+#include "algorithms/camera/orb/camera.hpp"
+#include "algorithms/camera/orb/config.hpp"
 
 #include <opencv2/features2d.hpp>
 #include <vector>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct Frame {
     std::vector<cv::KeyPoint> keypoints;
@@ -41,4 +41,4 @@ void depth_from_image(Frame& frame, const cv::Mat& depth, double scale, double m
 void depth_from_stereo(Frame& left, const Frame& right, const cv::Mat& left_image, const cv::Mat& right_image,
                        const StereoRig& rig, const OrbConfig& config, const std::vector<double>& sigma);
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,8 +1,8 @@
-#include "algorithms/orb/map.hpp"
+#include "algorithms/camera/orb/map.hpp"
 
 #include <algorithm>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 int Keyframe::tracked() const {
     return static_cast<int>(std::count_if(point.begin(), point.end(), [](int p) { return p >= 0; }));
@@ -21,4 +21,4 @@ std::vector<int> Map::local_points(int n) const {
     return out;
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct MapPoint {
     Eigen::Vector3d position; // world frame (the first camera's)
@@ -29,4 +29,4 @@ struct Map {
     std::vector<int> local_points(int n) const;
 };
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

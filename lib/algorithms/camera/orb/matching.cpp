@@ -1,10 +1,10 @@
-#include "algorithms/orb/matching.hpp"
+#include "algorithms/camera/orb/matching.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 namespace {
 
@@ -88,4 +88,4 @@ std::vector<Match> match_brute_force(const cv::Mat& query, const cv::Mat& train,
     return unique;
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,14 +1,14 @@
 #pragma once
 // Descriptor matching: map points against a frame by projection (with a pose prior), or any two descriptor
 // sets by brute force with a ratio test (without one).
-#include "algorithms/orb/camera.hpp"
-#include "algorithms/orb/frame.hpp"
-#include "algorithms/orb/map.hpp"
+#include "algorithms/camera/orb/camera.hpp"
+#include "algorithms/camera/orb/frame.hpp"
+#include "algorithms/camera/orb/map.hpp"
 
 #include <utility>
 #include <vector>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct Match {
     int point;    // map point, or the index into the train set
@@ -27,4 +27,4 @@ std::vector<Match> match_by_projection(const Map& map, const std::vector<int>& p
 std::vector<Match> match_brute_force(const cv::Mat& query, const cv::Mat& train, int max_distance,
                                      double ratio);
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

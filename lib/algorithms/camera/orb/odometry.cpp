@@ -1,12 +1,12 @@
-#include "algorithms/orb/odometry.hpp"
+#include "algorithms/camera/orb/odometry.hpp"
 
-#include "algorithms/orb/matching.hpp"
-#include "algorithms/orb/pose.hpp"
-#include "algorithms/orb/two_view.hpp"
+#include "algorithms/camera/orb/matching.hpp"
+#include "algorithms/camera/orb/pose.hpp"
+#include "algorithms/camera/orb/two_view.hpp"
 
 #include <algorithm>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 namespace {
 
@@ -245,4 +245,4 @@ void Odometry::add_keyframe(Frame& frame, const Eigen::Isometry3d& T_cw,
                                       std::to_string(dropped) + " outliers dropped"));
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

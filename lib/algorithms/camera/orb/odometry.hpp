@@ -3,15 +3,15 @@
 // keyframes, matched by projection from a constant-velocity prediction), keyframes when too few of the
 // reference keyframe's points are still tracked, a sliding-window bundle adjustment at each keyframe,
 // and, once lost, relocalisation by matching the frame against recent keyframes.
-#include "algorithms/orb/bundle.hpp"
-#include "algorithms/orb/config.hpp"
-#include "algorithms/orb/frame.hpp"
-#include "algorithms/orb/map.hpp"
+#include "algorithms/camera/orb/bundle.hpp"
+#include "algorithms/camera/orb/config.hpp"
+#include "algorithms/camera/orb/frame.hpp"
+#include "algorithms/camera/orb/map.hpp"
 #include "stream/records.hpp"
 
 #include <optional>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct TrackResult {
     std::optional<Eigen::Isometry3d> T_wc; // the camera in the world (the first keyframe's camera)
@@ -56,4 +56,4 @@ class Odometry {
     int mono_reference_age_ = 0;
 };
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

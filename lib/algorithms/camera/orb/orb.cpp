@@ -1,7 +1,7 @@
 // orb: sparse ORB-feature visual odometry with a local map (odometry.hpp), RGB-D, stereo or monocular by
 // the sensors in the stream. This file turns records into frames and poses into T_world_body.
-#include "algorithms/orb/camera.hpp"
-#include "algorithms/orb/odometry.hpp"
+#include "algorithms/camera/orb/camera.hpp"
+#include "algorithms/camera/orb/odometry.hpp"
 #include "cli/cli.hpp"
 #include "geometry/se3.hpp"
 #include "run/registry.hpp"
@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::orb {
 namespace {
 
 using orb::Mode;
@@ -233,4 +233,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::orb

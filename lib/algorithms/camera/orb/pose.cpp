@@ -1,22 +1,12 @@
-#include "algorithms/orb/pose.hpp"
+#include "algorithms/camera/orb/pose.hpp"
+
+#include "algorithms/camera/cv_pose.hpp"
 
 #include <opencv2/calib3d.hpp>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 namespace {
-
-Eigen::Isometry3d from_rt(const cv::Mat& rvec, const cv::Mat& tvec) {
-    cv::Mat R;
-    cv::Rodrigues(rvec, R);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    for (int i = 0; i < 3; ++i) {
-        T.translation()[i] = tvec.at<double>(i);
-        for (int j = 0; j < 3; ++j)
-            T.linear()(i, j) = R.at<double>(i, j);
-    }
-    return T;
-}
 
 /// Inliers of T_cw: matches that project within threshold_px times their level scale.
 PoseEstimate count_inliers(const Eigen::Isometry3d& T_cw, const std::vector<Eigen::Vector3d>& world,
@@ -69,18 +59,13 @@ std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& wo
         // when there is one, and the start with more inliers wins.
         std::vector<std::pair<cv::Mat, cv::Mat>> starts{{rvec, tvec}};
         if (prior) {
-            cv::Mat R(3, 3, CV_64F), t(3, 1, CV_64F), r;
-            for (int i = 0; i < 3; ++i) {
-                t.at<double>(i) = prior->translation()[i];
-                for (int j = 0; j < 3; ++j)
-                    R.at<double>(i, j) = prior->linear()(i, j);
-            }
-            cv::Rodrigues(R, r);
-            starts.emplace_back(r, t);
+            camera::RvecTvec start = camera::to_rvec_tvec(*prior);
+            starts.emplace_back(start.rvec, start.tvec);
         }
         for (auto& [r, t] : starts) {
             cv::solvePnPRefineLM(o, p, K, cv::noArray(), r, t);
-            PoseEstimate e = count_inliers(from_rt(r, t), world, pixel, sigma, camera, threshold_px);
+            PoseEstimate e =
+                count_inliers(camera::from_rvec_tvec(r, t), world, pixel, sigma, camera, threshold_px);
             if (!best || e.inliers > best->inliers) best = std::move(e);
         }
     } catch (const cv::Exception&) {
@@ -90,4 +75,4 @@ std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& wo
     return best;
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,12 +1,12 @@
 #pragma once
 // Camera pose from 3D-2D matches: PnP in a RANSAC loop (OpenCV), refined by Levenberg-Marquardt on the
 // inliers, then the inliers re-counted against the refined pose.
-#include "algorithms/orb/camera.hpp"
+#include "algorithms/camera/orb/camera.hpp"
 
 #include <optional>
 #include <vector>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 struct PoseEstimate {
     Eigen::Isometry3d T_cw;
@@ -22,4 +22,4 @@ std::optional<PoseEstimate> estimate_pose(const std::vector<Eigen::Vector3d>& wo
                                           double threshold_px, int min_inliers,
                                           const std::optional<Eigen::Isometry3d>& prior = std::nullopt);
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,6 +1,6 @@
-#include "algorithms/orb/two_view.hpp"
+#include "algorithms/camera/orb/two_view.hpp"
 
-#include "algorithms/orb/matching.hpp"
+#include "algorithms/camera/orb/matching.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <opencv2/calib3d.hpp>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 namespace {
 Eigen::Vector2d pixel(const cv::KeyPoint& k) {
@@ -119,4 +119,4 @@ int triangulate_new(Map& map, int newer, int older, const Pinhole& camera, const
     return made;
 }
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,13 +1,13 @@
 #pragma once
 // Monocular geometry: the first two views from an essential matrix, and new points triangulated between
 // two keyframes.
-#include "algorithms/orb/config.hpp"
-#include "algorithms/orb/frame.hpp"
-#include "algorithms/orb/map.hpp"
+#include "algorithms/camera/orb/config.hpp"
+#include "algorithms/camera/orb/frame.hpp"
+#include "algorithms/camera/orb/map.hpp"
 
 #include <optional>
 
-namespace slamfuse::orb {
+namespace slamfuse::algorithms::orb {
 
 /// Linear (DLT) triangulation of pixels pa, pb seen from T_acw, T_bcw; kept when in front of both
 /// cameras, reprojecting within `max_px` in both, and seen under a parallax of at least `min_parallax_rad`.
@@ -33,4 +33,4 @@ TwoViewStatus two_view(const Frame& a, const Frame& b, const Pinhole& camera, co
 int triangulate_new(Map& map, int newer, int older, const Pinhole& camera, const OrbConfig& config,
                     const std::vector<double>& sigma);
 
-} // namespace slamfuse::orb
+} // namespace slamfuse::algorithms::orb

@@ -1,7 +1,7 @@
-# rgbd-odometry (OpenCV's rgbd module) and the RGB-D front end it shares with kinfu (rgbd_frames.cpp).
+# rgbd-odometry (OpenCV's rgbd module) on the RGB-D front end of ../ (rgbd_frames).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d rgbd)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_sources(slam_algorithms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/rgbd_frames.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/odometry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rgbd_odometry.cpp)
+target_sources(slam_algorithms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/odometry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rgbd_odometry.cpp)
 target_link_libraries(slam_algorithms PUBLIC slam_geometry opencv_core opencv_imgproc opencv_calib3d opencv_rgbd
   Eigen3::Eigen)

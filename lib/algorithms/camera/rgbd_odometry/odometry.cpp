@@ -1,9 +1,19 @@
-#include "algorithms/rgbd_odometry/odometry.hpp"
+#include "algorithms/camera/rgbd_odometry/odometry.hpp"
+
+#include "algorithms/camera/cv_pose.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace slamfuse::algorithms::rgbd {
+namespace slamfuse::algorithms::rgbd_odometry {
+
+using camera::from_cv;
+using camera::RgbdCamera;
+using camera::RgbdFrame;
+using camera::to_cv;
+using camera::Tracked;
+using camera::unusable_reason;
+
 namespace {
 
 constexpr double kDeg = M_PI / 180;
@@ -99,7 +109,7 @@ KeyframeOdometry::Attempt KeyframeOdometry::align(const cv::Ptr<cv::rgbd::Odomet
     }
     // OpenCV composes its increments onto the guess without re-orthonormalising: tolerate rounding, and
     // take the nearest rotation so that the error does not grow frame after frame.
-    Eigen::Isometry3d T = to_eigen(Rt);
+    Eigen::Isometry3d T = from_cv(Rt);
     if (!(T.linear().transpose() * T.linear()).isIdentity(1e-3)) {
         a.failure = "odometry against " + dst_name + " gave no rotation matrix";
         return a;
@@ -216,4 +226,4 @@ Tracked KeyframeOdometry::track(const RgbdFrame& frame) {
     return out;
 }
 
-} // namespace slamfuse::algorithms::rgbd
+} // namespace slamfuse::algorithms::rgbd_odometry

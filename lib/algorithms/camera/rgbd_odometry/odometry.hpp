@@ -9,13 +9,13 @@
 // keyframe is tried again against the last two tracked frames that are not the keyframe (smaller,
 // different baselines: OpenCV's Gauss-Newton seldom falls into a wrong minimum on all); when one passes,
 // the frame becomes the new keyframe. Only a frame that fails them all is lost.
-#include "algorithms/rgbd_odometry/rgbd_frames.hpp"
+#include "algorithms/camera/rgbd_frames.hpp"
 
 #include <opencv2/rgbd.hpp>
 
 #include <vector>
 
-namespace slamfuse::algorithms::rgbd {
+namespace slamfuse::algorithms::rgbd_odometry {
 
 struct OdometryConfig {
     std::string method = "rgbd"; // rgbd (photometric), icp, fast-icp, rgbd-icp (photometric + ICP)
@@ -37,10 +37,10 @@ struct OdometryConfig {
 /// Throws std::invalid_argument on an unknown method or values out of range.
 void check(const OdometryConfig& config);
 
-class KeyframeOdometry final : public Tracker {
+class KeyframeOdometry final : public camera::Tracker {
   public:
-    KeyframeOdometry(const OdometryConfig& config, const RgbdCamera& camera);
-    Tracked track(const RgbdFrame& frame) override;
+    KeyframeOdometry(const OdometryConfig& config, const camera::RgbdCamera& camera);
+    camera::Tracked track(const camera::RgbdFrame& frame) override;
 
   private:
     /// T_dst_frame of `frame` aligned to `dst` from `guess` (T_dst_frame predicted), or why it failed.
@@ -70,4 +70,4 @@ class KeyframeOdometry final : public Tracker {
     bool reinitialise_ = false;
 };
 
-} // namespace slamfuse::algorithms::rgbd
+} // namespace slamfuse::algorithms::rgbd_odometry

@@ -1,11 +1,21 @@
 // rgbd-odometry: OpenCV's RGB-D odometry frame to keyframe (odometry.hpp), one camera + registered depth in,
 // T_world_body per frame out, with keyframe and tracking-lost events.
-#include "algorithms/rgbd_odometry/odometry.hpp"
+#include "algorithms/camera/rgbd_odometry/odometry.hpp"
 #include "cli/cli.hpp"
 #include "run/registry.hpp"
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::rgbd_odometry {
 namespace {
+
+// The registration below still names these rgbd:: (their namespace before the family layout).
+namespace rgbd {
+using camera::make_rgbd_algorithm;
+using camera::rgbd_sensor_needs;
+using camera::RgbdCamera;
+using rgbd_odometry::check;
+using rgbd_odometry::KeyframeOdometry;
+using rgbd_odometry::OdometryConfig;
+} // namespace rgbd
 
 SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
     .name = "rgbd-odometry",
@@ -61,4 +71,4 @@ SLAMFUSE_REGISTER_ALGORITHM(run::AlgorithmInfo{
 });
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::rgbd_odometry
