@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-namespace slamfuse::algorithms {
+namespace slamfuse::algorithms::gt {
 namespace {
 
 class GroundTruth final : public algorithm::Algorithm {
@@ -43,4 +43,4 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<GtConfig>(
     [](const GtConfig& c) { return std::make_unique<GroundTruth>(c.final); }));
 
 } // namespace
-} // namespace slamfuse::algorithms
+} // namespace slamfuse::algorithms::gt
