@@ -6,8 +6,12 @@ if(NOT TARGET slam_bag)
   add_subdirectory(${CMAKE_SOURCE_DIR}/lib/bag ${CMAKE_BINARY_DIR}/lib/bag)
 endif()
 add_library(slam_datasets STATIC
-  text.cpp frames.cpp timed.cpp image_file.cpp yaml_file.cpp output.cpp
-  oxts.cpp kitti_calib.cpp velodyne.cpp kitti.cpp tum.cpp euroc.cpp uzh_fpv.cpp export.cpp rosbag.cpp bag_calibration.cpp stereo_frames.cpp timed_frames.cpp pcd.cpp extracted.cpp
+  common/text.cpp common/frame_timing.cpp common/timed_files.cpp common/output.cpp
+  common/image_file.cpp common/yaml_file.cpp common/pcd.cpp common/stereo_frames.cpp common/timed_frames.cpp
+  readers/kitti/calib.cpp readers/kitti/oxts.cpp readers/kitti/velodyne.cpp readers/kitti/kitti.cpp
+  readers/tum/tum.cpp readers/euroc.cpp readers/uzh_fpv.cpp
+  readers/rosbag/rosbag.cpp readers/rosbag/calibration.cpp readers/extracted.cpp
   synthetic/trajectory.cpp synthetic/scene.cpp synthetic/render.cpp synthetic/imu.cpp synthetic/generator.cpp
+  export/export.cpp
  )
 target_link_libraries(slam_datasets PUBLIC slam_stream slam_geometry Eigen3::Eigen PRIVATE slam_bag yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)

@@ -1,8 +1,8 @@
 // slam-convert rosbag / newer-college / darpa-subt on a bag written in the test (sample_bag.hpp): the
 // expected records follow from the formulas the bag was written with, and from the framing rules of
-// lib/datasets/rosbag.hpp worked out by hand below.
+// lib/datasets/readers/rosbag/rosbag.hpp worked out by hand below.
 #include "bag_files.hpp"
-#include "datasets/rosbag.hpp"
+#include "datasets/readers/rosbag/rosbag.hpp"
 #include "helpers.hpp"
 #include "sample_bag.hpp"
 #include "support.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Converting into a stream file and reading it back, for the dataset tests.
-#include "datasets/convert.hpp"
+#include "datasets/common/convert.hpp"
 #include "stream/reader.hpp"
 #include "stream/records.hpp"
 
@@ -46,9 +46,9 @@ std::int64_t seconds_text_to_ns(const std::string& text);
 
 } // namespace slamfuse::test
 
-#include "datasets/euroc.hpp"
-#include "datasets/kitti.hpp"
-#include "datasets/tum.hpp"
+#include "datasets/readers/euroc.hpp"
+#include "datasets/readers/kitti/kitti.hpp"
+#include "datasets/readers/tum/tum.hpp"
 
 namespace slamfuse::test {
 inline datasets::KittiOptions kitti_options(const std::string& path) {

@@ -1,6 +1,6 @@
 // EuRoC V1_01_easy: stereo counts, sensor.yaml calibration, IMU batching, ground truth from a TUM file
 // and from the official data.csv (V1_02_medium's).
-#include "datasets/euroc.hpp"
+#include "datasets/readers/euroc.hpp"
 #include "helpers.hpp"
 #include "support.hpp"
 

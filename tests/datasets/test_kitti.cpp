@@ -1,6 +1,6 @@
 // KITTI on the shared slices: counts, calibration, the OXTS conversion computed here independently,
 // LiDAR points against the .bin bytes, images against their size, odometry poses against poses/03.txt.
-#include "datasets/kitti.hpp"
+#include "datasets/readers/kitti/kitti.hpp"
 #include "helpers.hpp"
 #include "support.hpp"
 

@@ -1,7 +1,7 @@
 // Timestamp parsing, association and batching, on hand-worked examples.
-#include "datasets/frames.hpp"
-#include "datasets/text.hpp"
-#include "datasets/yaml_file.hpp"
+#include "datasets/common/frame_timing.hpp"
+#include "datasets/common/text.hpp"
+#include "datasets/common/yaml_file.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

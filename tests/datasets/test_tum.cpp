@@ -1,6 +1,6 @@
 // TUM RGB-D fr3/teddy: association against associate.py's rule (tests/datasets/associate.py), counts,
 // intrinsics, depth scale, ground truth first and last poses against groundtruth.txt.
-#include "datasets/tum.hpp"
+#include "datasets/readers/tum/tum.hpp"
 #include "helpers.hpp"
 #include "support.hpp"
 

@@ -1,6 +1,6 @@
 // UZH-FPV text layout on small files written here (the shared data has only a ground-truth file of it),
 // and the real ground-truth file through --groundtruth.
-#include "datasets/uzh_fpv.hpp"
+#include "datasets/readers/uzh_fpv.hpp"
 #include "helpers.hpp"
 #include "support.hpp"
 

@@ -1,6 +1,6 @@
 #include "datasets/synthetic/generator.hpp"
 
-#include "datasets/output.hpp"
+#include "datasets/common/output.hpp"
 #include "geometry/se3.hpp"
 
 #include <sstream>

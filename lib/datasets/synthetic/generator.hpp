@@ -1,7 +1,7 @@
 #pragma once
 // slam-convert synthetic: a known trajectory through a procedural scene, with LiDAR, RGB-D, stereo and IMU.
 // Body frame: x forward, y left, z up, at the trajectory's height; sensor mounts are fixed (extrinsics()).
-#include "datasets/convert.hpp"
+#include "datasets/common/convert.hpp"
 #include "datasets/synthetic/imu.hpp"
 #include "datasets/synthetic/render.hpp"
 #include "datasets/synthetic/scene.hpp"

@@ -1,0 +1,100 @@
+#include "datasets/export/export.hpp"
+
+#include "datasets/common/image_file.hpp"
+#include "datasets/common/text.hpp"
+#include "geometry/se3.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace slamfuse::datasets {
+
+ExportReport export_stream(stream::Reader& reader, const ExportOptions& o) {
+    if (o.what != "gt" && o.what != "est")
+        throw std::invalid_argument("--what must be gt or est, not '" + o.what + "'");
+    const auto pose_type =
+        o.what == "gt" ? stream::RecordType::GroundTruthPose : stream::RecordType::EstimatedPose;
+    std::map<std::uint16_t, geometry::Trajectory> per_frame, final_poses;
+    std::map<std::string, std::size_t> images_of_sensor;
+    ExportReport report;
+    while (const stream::Record* r = reader.next()) {
+        const auto t = r->type();
+        if (t == pose_type) {
+            const auto p = stream::decode<stream::PoseRecord>(*r);
+            auto& traj = (p.flags & stream::kPoseFinal) ? final_poses[r->header.sensor_id]
+                                                        : per_frame[r->header.sensor_id];
+            traj.stamps_ns.push_back(r->header.stamp_ns);
+            traj.poses.push_back(geometry::from_stream(p.pose));
+        } else if (!o.images_dir.empty() &&
+                   (t == stream::RecordType::Image || t == stream::RecordType::Depth) &&
+                   r->header.frame_id >= o.first_frame && r->header.frame_id <= o.last_frame) {
+            const std::string& name = reader.sensor(r->header.sensor_id).name;
+            if (!o.image_sensors.empty() &&
+                std::find(o.image_sensors.begin(), o.image_sensors.end(), name) == o.image_sensors.end())
+                continue;
+            const std::string dir = join(o.images_dir, name);
+            fs::create_directories(dir);
+            char file[32];
+            std::snprintf(file, sizeof file, "%06llu.png",
+                          static_cast<unsigned long long>(r->header.frame_id));
+            write_png(join(dir, file), stream::decode<stream::Image>(*r));
+            ++report.images;
+        }
+    }
+    if (o.output.empty()) return report;
+
+    // Which pose sensor: by name, or the only one that has poses of the kind asked for.
+    std::vector<std::uint16_t> candidates;
+    for (const auto& [id, s] : reader.sensors()) {
+        const bool kind = o.what == "gt" ? s.kind == stream::SensorKind::GroundTruth
+                                         : s.kind == stream::SensorKind::Estimate;
+        if (kind && (o.sensor.empty() || s.name == o.sensor) &&
+            (per_frame.contains(id) || final_poses.contains(id)))
+            candidates.push_back(id);
+    }
+    if (candidates.empty())
+        throw DatasetError("the stream has no " + std::string(o.what == "gt" ? "ground-truth" : "estimated") +
+                           " poses" + (o.sensor.empty() ? "" : " of a sensor '" + o.sensor + "'"));
+    if (candidates.size() > 1) {
+        std::string names;
+        for (auto id : candidates)
+            names += " " + reader.sensor(id).name;
+        throw DatasetError("several pose sensors (" + names.substr(1) + "): choose one with --sensor");
+    }
+    const std::uint16_t id = candidates[0];
+    report.sensor = reader.sensor(id).name;
+    report.final_estimates = final_poses.contains(id);
+    geometry::Trajectory traj = report.final_estimates ? final_poses[id] : per_frame[id];
+    traj.source = "stream";
+    report.poses = traj.size();
+    try {
+        if (o.output == "-") {
+            switch (o.format) {
+            case geometry::TrajectoryFormat::Kitti:
+                geometry::write_kitti(std::cout, traj);
+                break;
+            case geometry::TrajectoryFormat::Euroc:
+                geometry::write_euroc(std::cout, traj);
+                break;
+            default:
+                geometry::write_tum(std::cout, traj);
+                break;
+            }
+            std::cout.flush();
+        } else {
+            geometry::write_trajectory(
+                o.output, traj,
+                o.format == geometry::TrajectoryFormat::Auto ? geometry::TrajectoryFormat::Tum : o.format,
+                o.times);
+        }
+    } catch (const geometry::TrajectoryError& e) {
+        throw DatasetError(e.what());
+    }
+    return report;
+}
+
+} // namespace slamfuse::datasets
