@@ -6,11 +6,14 @@ if(NOT TARGET slam_bag)
   add_subdirectory(${CMAKE_SOURCE_DIR}/lib/bag ${CMAKE_BINARY_DIR}/lib/bag)
 endif()
 add_library(slam_datasets STATIC
-  common/text.cpp common/frame_timing.cpp common/timed_files.cpp common/output.cpp
-  common/image_file.cpp common/yaml_file.cpp common/pcd.cpp common/stereo_frames.cpp common/timed_frames.cpp
-  readers/kitti/calib.cpp readers/kitti/oxts.cpp readers/kitti/velodyne.cpp readers/kitti/kitti.cpp
-  readers/tum/tum.cpp readers/euroc.cpp readers/uzh_fpv.cpp
-  readers/rosbag/rosbag.cpp readers/rosbag/calibration.cpp readers/extracted.cpp
+  common/files.cpp common/text.cpp common/stamps.cpp common/frame_timing.cpp common/timed_files.cpp
+  common/matrices.cpp common/sensors.cpp common/output.cpp common/image_file.cpp common/yaml_file.cpp
+  common/pcd.cpp common/stereo_frames.cpp common/timed_frames.cpp
+  readers/kitti/calib.cpp readers/kitti/oxts.cpp readers/kitti/velodyne.cpp readers/kitti/sequence.cpp
+  readers/kitti/raw.cpp readers/kitti/odometry.cpp readers/kitti/kitti.cpp
+  readers/tum/camera.cpp readers/tum/tum.cpp readers/euroc.cpp readers/uzh_fpv.cpp
+  readers/rosbag/presets.cpp readers/rosbag/topics.cpp readers/rosbag/calibration.cpp readers/rosbag/rosbag.cpp
+  readers/extracted.cpp
   synthetic/trajectory.cpp synthetic/scene.cpp synthetic/render.cpp synthetic/imu.cpp synthetic/generator.cpp
   export/export.cpp
  )

@@ -1,5 +1,6 @@
 // Timestamp parsing, association and batching, on hand-worked examples.
 #include "datasets/common/frame_timing.hpp"
+#include "datasets/common/stamps.hpp"
 #include "datasets/common/text.hpp"
 #include "datasets/common/yaml_file.hpp"
 #include "support.hpp"

@@ -1,5 +1,9 @@
 #pragma once
-// Putting streams of timestamps together: TUM's associate.py rule, and batching samples into frames.
+// Putting streams of timestamps together into frames: TUM's associate.py rule, batching samples into the
+// frames they precede, nearest messages within a tolerance, and the frame plan of independently timed
+// sensors (ROS bags, extracted folders; --sync-hz). Rules: docs/datasets.md.
+#include "datasets/common/convert.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -23,12 +27,29 @@ std::vector<std::pair<std::size_t, std::size_t>> associate(const std::vector<std
 std::vector<std::size_t> batch_bounds(const std::vector<std::int64_t>& samples,
                                       const std::vector<std::int64_t>& frames);
 
+/// Warns "N `what` after the last frame are left out" when batch_bounds put samples after it.
+void warn_after_last_frame(const std::vector<std::size_t>& bounds, const std::string& what,
+                           ConvertReport& report);
+
 /// For each tick, the index of the nearest stamp with |stamp - tick| <= tolerance, or -1 (ties: the
 /// earlier stamp). Both lists sorted.
 std::vector<long> nearest_within(const std::vector<std::int64_t>& stamps,
                                  const std::vector<std::int64_t>& ticks, std::int64_t tolerance_ns);
 
-/// Throws DatasetError naming `path` unless stamps strictly increase.
-void require_increasing(const std::vector<std::int64_t>& stamps, const std::string& path);
+/// Messages per second of sorted stamps (0 for fewer than two).
+double rate_of(const std::vector<std::int64_t>& stamps);
+
+/// Frame times, and for each data sensor the (sorted) message of each frame, or -1.
+struct FramePlan {
+    std::vector<std::int64_t> ticks;
+    std::vector<std::vector<long>> pick;
+    double rate_hz = 0;
+};
+
+/// `stamps[i]`: sorted stamps of data sensor i; the first sets the frames unless `sync_hz` > 0 (then
+/// frames every 1 / sync_hz s over the span all cover, each sensor's nearest message within half a
+/// period). Throws DatasetError (naming `source`) when no frame results.
+FramePlan plan_frames(const std::vector<std::vector<std::int64_t>>& stamps, double sync_hz,
+                      const std::string& source, ConvertReport& report);
 
 } // namespace slamfuse::datasets

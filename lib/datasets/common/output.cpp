@@ -1,5 +1,9 @@
 #include "datasets/common/output.hpp"
 
+#include "geometry/se3.hpp"
+
+#include <span>
+
 namespace slamfuse::datasets {
 
 void begin_stream(stream::Writer& writer, const stream::StreamInfo& info,
@@ -8,18 +12,22 @@ void begin_stream(stream::Writer& writer, const stream::StreamInfo& info,
     writer.write(provenance);
 }
 
-Eigen::Isometry3d from_rows_3x4(const double* m) {
-    Eigen::Matrix3d R;
-    R << m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10];
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
-    T.translation() = Eigen::Vector3d(m[3], m[7], m[11]);
-    return T;
-}
-
 void write_pose(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame, std::int64_t stamp_ns,
                 const stream::Pose& pose, stream::RecordType type) {
     writer.write(type, {sensor, frame, stamp_ns}, stream::encode(stream::PoseRecord{pose, 0}));
+}
+
+void write_poses(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame,
+                 const geometry::Trajectory& gt, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+        write_pose(writer, sensor, frame, gt.stamps_ns[i], geometry::to_stream(gt.poses[i]));
+}
+
+void write_imu(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame, std::int64_t frame_stamp,
+               const std::vector<stream::ImuSample>& samples, std::size_t begin, std::size_t end) {
+    if (begin == end) return;
+    writer.write(stream::RecordMeta{sensor, frame, frame_stamp},
+                 stream::ImuBatch{std::span(samples).subspan(begin, end - begin)});
 }
 
 } // namespace slamfuse::datasets

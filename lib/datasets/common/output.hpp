@@ -1,9 +1,11 @@
 #pragma once
-// What every reader does the same way: the head of the stream, poses from Eigen, sensor id allocation.
+// Writing a converted stream: its head, ground-truth poses and IMU batches.
+#include "geometry/trajectory.hpp"
 #include "stream/records.hpp"
 #include "stream/writer.hpp"
 
-#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
 
 namespace slamfuse::datasets {
 
@@ -11,11 +13,17 @@ namespace slamfuse::datasets {
 void begin_stream(stream::Writer& writer, const stream::StreamInfo& info,
                   const stream::Provenance& provenance);
 
-/// A 3x4 row-major [R | t] (KITTI calibration) to an isometry; R is re-orthonormalised.
-Eigen::Isometry3d from_rows_3x4(const double* m);
-
 /// Writes a ground-truth pose record of sensor `sensor` for `frame` at `stamp_ns`.
 void write_pose(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame, std::int64_t stamp_ns,
                 const stream::Pose& pose, stream::RecordType type = stream::RecordType::GroundTruthPose);
+
+/// Writes the ground-truth poses [begin, end) of `gt` as records of `sensor` belonging to `frame`.
+void write_poses(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame,
+                 const geometry::Trajectory& gt, std::size_t begin, std::size_t end);
+
+/// Writes IMU samples [begin, end) as one batch of `sensor` for `frame`, stamped with the frame's time;
+/// nothing when the range is empty.
+void write_imu(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame, std::int64_t frame_stamp,
+               const std::vector<stream::ImuSample>& samples, std::size_t begin, std::size_t end);
 
 } // namespace slamfuse::datasets

@@ -1,10 +1,11 @@
 #pragma once
-// The frame loop of the stereo + IMU + ground-truth layouts (EuRoC, UZH-FPV), and the sensor descriptions
-// and warnings every timed reader shares.
+// The frame loop of the stereo + IMU + ground-truth layouts (EuRoC, UZH-FPV).
 #include "datasets/common/convert.hpp"
 #include "datasets/common/image_file.hpp"
 #include "datasets/common/timed_files.hpp"
 #include "geometry/trajectory.hpp"
+
+#include <functional>
 
 namespace slamfuse::datasets {
 
@@ -21,23 +22,25 @@ struct StereoFrames {
     const FileList& left;
     const FileList* right; // null: mono
     ImageShape shape;
-    const std::vector<stream::ImuSample>& imu; // sorted, with `imu_stamps` their stamps
-    const std::vector<std::int64_t>& imu_stamps;
+    const ImuSamples& imu; // sorted
     const geometry::Trajectory& gt;
 };
+
+/// How a reader describes the sensors of a stereo sequence.
+struct StereoSensors {
+    std::function<stream::SensorInfo(std::uint16_t id)> camera; // kStereoLeft or kStereoRight
+    std::function<stream::SensorInfo()> imu;                    // called only when there are IMU samples
+    double pair_rate_hz = 0, gt_rate_hz = 0;
+};
+
+/// Describes the sensors in id order (the left camera; the right one and the pair when stereo; the IMU
+/// and the ground truth when they have data), then writes the frames (write_stereo_frames).
+void write_stereo_sequence(stream::Writer& writer, const StereoFrames& frames, const StereoSensors& sensors,
+                           ConvertReport& report);
 
 /// One frame per left image: the IMU samples and ground-truth poses up to its stamp (batch_bounds), the
 /// left and right images; poses after the last image go to the last frame, IMU samples after it are
 /// left out (a warning).
 void write_stereo_frames(stream::Writer& writer, const StereoFrames& frames, ConvertReport& report);
-
-/// The stereo pair of kStereoLeft and kStereoRight.
-stream::SensorInfo stereo_pair_sensor(double rate_hz);
-
-/// The ground-truth sensor: poses of the body.
-stream::SensorInfo ground_truth_sensor(std::uint16_t id, double rate_hz);
-
-/// Warns when samples [bounds[n], bounds[n+1]) come after the last frame (see batch_bounds).
-void warn_imu_after_last_frame(const std::vector<std::size_t>& imu_bounds, ConvertReport& report);
 
 } // namespace slamfuse::datasets

@@ -1,8 +1,8 @@
 #pragma once
-// Lists of timestamped entries read from dataset index files, shared by the readers.
+// The timestamped text files of the datasets: image index files, IMU files, ground-truth trajectories.
+#include "datasets/common/stamps.hpp"
 #include "geometry/trajectory.hpp"
 #include "stream/records.hpp"
-#include "stream/writer.hpp"
 
 #include <cstdint>
 #include <string>
@@ -10,14 +10,27 @@
 
 namespace slamfuse::datasets {
 
-/// `stamp file` lines (TUM rgb.txt/depth.txt: seconds; EuRoC data.csv: ns with `ns_to_s` false).
+/// Images and their stamps, from an index file.
 struct FileList {
     std::vector<std::int64_t> stamps;
     std::vector<std::string> files; // full paths
 };
-/// Reads an index; `base` is prepended to each file; `ns` says stamps are integer nanoseconds.
-/// Checks two fields per line, stamps strictly increasing, and that each file exists.
-FileList read_file_list(const std::string& path, const std::string& base, bool ns);
+
+/// The columns of an index file: `columns` fields a line, the stamp in field `stamp` (read by `parse`),
+/// the file (relative to the index's base folder) in field `file`.
+struct IndexColumns {
+    std::size_t columns, stamp, file;
+    StampParser parse;
+    const char* expected; // what a line should hold, for the error
+};
+/// TUM rgb.txt / depth.txt: `seconds file`.
+inline constexpr IndexColumns kSecondsFileIndex{2, 0, 1, parse_seconds_ns, "'timestamp file'"};
+/// EuRoC data.csv: `ns file`.
+inline constexpr IndexColumns kNanosecondsFileIndex{2, 0, 1, parse_int_ns, "'timestamp file'"};
+
+/// Reads an index; `base` is prepended to each file. Checks the field count, stamps strictly
+/// increasing, and that each file exists.
+FileList read_file_list(const std::string& path, const std::string& base, const IndexColumns& layout);
 
 /// Checks that `right` lists as many images as `left`, at the same stamps (the names say which file is
 /// which).
@@ -28,21 +41,18 @@ void require_same_stamps(const FileList& left, const std::string& left_name, con
 /// `parse_stamp`), gyro (rad/s) then accelerometer (m/s^2) in the six fields from `first_gyro`.
 struct ImuColumns {
     std::size_t columns, stamp, first_gyro;
-    std::int64_t (*parse_stamp)(const std::string&);
+    StampParser parse_stamp;
     const char* expected; // what a line should hold, for the error
 };
-/// Reads every sample of an IMU file and checks the stamps increase; `stamps` gets them too.
-std::vector<stream::ImuSample> read_imu_file(const std::string& path, const ImuColumns& layout,
-                                             std::vector<std::int64_t>& stamps);
+/// Every sample of an IMU file, its stamps checked to increase.
+struct ImuSamples {
+    std::vector<stream::ImuSample> samples;
+    std::vector<std::int64_t> stamps;
+    bool empty() const { return samples.empty(); }
+};
+ImuSamples read_imu_file(const std::string& path, const ImuColumns& layout);
 
 /// A trajectory file through lib/geometry, its errors as DatasetError.
 geometry::Trajectory read_ground_truth(const std::string& path);
-
-/// Writes the ground-truth poses [begin, end) of `gt` as records of `sensor` belonging to `frame`.
-void write_poses(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame,
-                 const geometry::Trajectory& gt, std::size_t begin, std::size_t end);
-/// Writes IMU samples [begin, end) as one batch of `sensor` for `frame`, stamped with the frame's time.
-void write_imu(stream::Writer& writer, std::uint16_t sensor, std::uint64_t frame, std::int64_t frame_stamp,
-               const std::vector<stream::ImuSample>& samples, std::size_t begin, std::size_t end);
 
 } // namespace slamfuse::datasets

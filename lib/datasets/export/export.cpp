@@ -13,9 +13,16 @@ namespace fs = std::filesystem;
 
 namespace slamfuse::datasets {
 
+std::pair<std::uint64_t, std::uint64_t> parse_frame_range(const std::string& text) {
+    unsigned long long a = 0, b = 0;
+    if (std::sscanf(text.c_str(), "%llu:%llu", &a, &b) != 2 || b < a)
+        throw OptionError("--frames wants A:B with A <= B, not '" + text + "'");
+    return {a, b};
+}
+
 ExportReport export_stream(stream::Reader& reader, const ExportOptions& o) {
     if (o.what != "gt" && o.what != "est")
-        throw std::invalid_argument("--what must be gt or est, not '" + o.what + "'");
+        throw OptionError("--what must be gt or est, not '" + o.what + "'");
     const auto pose_type =
         o.what == "gt" ? stream::RecordType::GroundTruthPose : stream::RecordType::EstimatedPose;
     std::map<std::uint16_t, geometry::Trajectory> per_frame, final_poses;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace slamfuse::datasets {
@@ -28,9 +29,12 @@ struct ExportReport {
     bool final_estimates = false; // est: the run's final (kPoseFinal) trajectory was taken
 };
 
-/// Reads the stream to its end. Estimates: when the run wrote a final trajectory (kPoseFinal poses),
-/// that one, else the per-frame poses. A truncated or corrupt stream throws (StreamError) before any
-/// trajectory file is written; PNGs already written stay.
+/// "A:B" (inclusive, A <= B) of --frames; throws OptionError.
+std::pair<std::uint64_t, std::uint64_t> parse_frame_range(const std::string& text);
+
+/// Reads the stream to its end. Throws OptionError for a `what` other than gt or est. Estimates: when the run
+/// wrote a final trajectory (kPoseFinal poses), that one, else the per-frame poses. A truncated or corrupt
+/// stream throws (StreamError) before any trajectory file is written; PNGs already written stay.
 ExportReport export_stream(stream::Reader& reader, const ExportOptions& options);
 
 } // namespace slamfuse::datasets

@@ -4,8 +4,7 @@
 #include "datasets/common/image_file.hpp"
 #include "datasets/common/output.hpp"
 #include "datasets/common/pcd.hpp"
-#include "datasets/common/stereo_frames.hpp"
-#include "datasets/common/text.hpp"
+#include "datasets/common/sensors.hpp"
 #include "datasets/common/timed_files.hpp"
 #include "datasets/common/timed_frames.hpp"
 #include "geometry/se3.hpp"
@@ -13,7 +12,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
 #include <regex>
 
 namespace fs = std::filesystem;
@@ -64,13 +62,8 @@ geometry::Trajectory read_extracted_groundtruth(const std::string& path) {
         const auto f = split_fields(l.text);
         if (f.size() != 9) throw DatasetError(at(path, l.number) + ": expected sec,nsec,x,y,z,qx,qy,qz,qw");
         const auto v = parse_numbers(l, path);
-        std::int64_t sec = 0, nsec = 0;
-        try {
-            sec = parse_int_ns(f[0]);
-            nsec = parse_int_ns(f[1]);
-        } catch (const std::invalid_argument& e) {
-            throw DatasetError(at(path, l.number) + ": " + e.what());
-        }
+        const std::int64_t sec = stamp_at(parse_int_ns, f[0], path, l.number);
+        const std::int64_t nsec = stamp_at(parse_int_ns, f[1], path, l.number);
         t.stamps_ns.push_back(sec * 1'000'000'000 + nsec);
         t.poses.push_back(
             geometry::make_pose({v[2], v[3], v[4]}, Eigen::Quaterniond(v[8], v[5], v[6], v[7])));
@@ -101,73 +94,94 @@ std::int64_t stamp_from_file_name(const std::string& path) {
     throw DatasetError(path + ": no timestamp in the file name (SEC_NSEC, SEC.FRACTION or NS)");
 }
 
-ConvertReport convert_extracted(const RosbagOptions& o, ConvertContext& out) {
-    ConvertReport report;
-    const StampedFiles scans = find_files(o.path, {"ouster_scan", "lidar", "pcd", "velodyne"}, {".pcd"});
-    const StampedFiles images =
-        find_files(o.path, {"images", "cam0", "infra1", "camera", "left"}, {".png", ".jpg"});
-    if (scans.files.empty() && images.files.empty())
+namespace {
+
+/// The scans, images and ground truth of the folder, and the frames they make.
+struct ExtractedPlan {
+    StampedFiles scans, images;
+    geometry::Trajectory gt;
+    std::string gt_file;
+    FramePlan frames;
+};
+
+/// The data sensors that have files, scans first (the order of FramePlan::pick).
+std::vector<const StampedFiles*> data_sensors(const ExtractedPlan& p) {
+    std::vector<const StampedFiles*> data;
+    if (!p.scans.files.empty()) data.push_back(&p.scans);
+    if (!p.images.files.empty()) data.push_back(&p.images);
+    return data;
+}
+
+ExtractedPlan plan(const RosbagOptions& o, ConvertReport& report) {
+    ExtractedPlan p;
+    p.scans = find_files(o.path, {"ouster_scan", "lidar", "pcd", "velodyne"}, {".pcd"});
+    p.images = find_files(o.path, {"images", "cam0", "infra1", "camera", "left"}, {".png", ".jpg"});
+    if (p.scans.files.empty() && p.images.files.empty())
         throw DatasetError(o.path +
                            ": no PCD scans (ouster_scan/, lidar/, pcd/, velodyne/) or images (images/, "
                            "cam0/, infra1/, camera/, left/)");
-    geometry::Trajectory gt;
-    const std::string gt_path = o.groundtruth.empty() ? join(o.path, "groundtruth.csv") : o.groundtruth;
-    if (!o.groundtruth.empty() || is_file(gt_path))
-        gt = read_extracted_groundtruth(gt_path);
+    p.gt_file = o.groundtruth.empty() ? join(o.path, "groundtruth.csv") : o.groundtruth;
+    if (!o.groundtruth.empty() || is_file(p.gt_file))
+        p.gt = read_extracted_groundtruth(p.gt_file);
     else
-        report.warnings.push_back(gt_path + ": missing (and no --groundtruth); no ground truth");
+        report.warnings.push_back(p.gt_file + ": missing (and no --groundtruth); no ground truth");
 
-    std::vector<const StampedFiles*> data;
-    if (!scans.files.empty()) data.push_back(&scans);
-    if (!images.files.empty()) data.push_back(&images);
     std::vector<std::vector<std::int64_t>> stamps;
-    for (const auto* d : data)
+    for (const auto* d : data_sensors(p))
         stamps.push_back(d->stamps);
-    const FramePlan plan = plan_frames(stamps, o.sync_hz, o.path, report);
+    p.frames = plan_frames(stamps, o.sync_hz, o.path, report);
+    return p;
+}
 
+stream::StreamInfo stream_info(const RosbagOptions& o, const ExtractedPlan& p) {
     stream::StreamInfo info;
     info.dataset = o.dataset;
     info.sequence = fs::path(o.path).lexically_normal().filename().string();
     info.source = o.path;
     info.extra["layout"] = "extracted";
     info.extra["body_frame"] = "the LiDAR's (extrinsics not read: identity)";
-    if (!gt.empty()) info.extra["groundtruth"] = gt_path;
+    if (!p.gt.empty()) info.extra["groundtruth"] = p.gt_file;
     if (o.sync_hz > 0) info.extra["sync_hz"] = std::to_string(o.sync_hz);
-    begin_stream(out.writer, info, out.provenance);
+    return info;
+}
 
-    enum : std::uint16_t { kLidar = kTimedLidar, kCamera = kTimedCamera, kImu = kTimedImu, kGt = kTimedGt };
+} // namespace
+
+ConvertReport convert_extracted(const RosbagOptions& o, ConvertContext& out) {
+    ConvertReport report;
+    const ExtractedPlan p = plan(o, report);
+    begin_stream(out.writer, stream_info(o, p), out.provenance);
+
+    const StampedFiles &scans = p.scans, &images = p.images;
     if (!scans.files.empty())
-        out.writer.write(lidar_sensor(fs::path(scans.dir).filename().string(), plan.rate_hz,
-                                      read_pcd(scans.files[0], scans.stamps[0])));
+        out.writer.write(lidar_sensor({.id = kTimedLidar,
+                                       .name = fs::path(scans.dir).filename().string(),
+                                       .rate_hz = p.frames.rate_hz,
+                                       .beams = beams_of(read_pcd(scans.files[0], scans.stamps[0]))}));
     ImageShape shape;
     if (!images.files.empty()) {
         shape = probe_image_any(images.files[0]);
-        stream::SensorInfo s;
-        s.id = kCamera;
-        s.kind = stream::SensorKind::Camera;
-        s.name = fs::path(images.dir).filename().string();
-        s.rate_hz = o.sync_hz > 0 ? o.sync_hz : rate_of(images.stamps);
-        s.width = shape.width;
-        s.height = shape.height;
-        s.format = shape.format;
-        s.camera_model = "pinhole";
-        out.writer.write(s);
+        out.writer.write(camera_sensor({.id = kTimedCamera,
+                                        .name = fs::path(images.dir).filename().string(),
+                                        .shape = shape,
+                                        .rate_hz = o.sync_hz > 0 ? o.sync_hz : rate_of(images.stamps)}));
         report.warnings.push_back(o.path + ": camera intrinsics are not read; left unknown (0)");
     }
-    if (!gt.empty())
-        out.writer.write(ground_truth_sensor(kGt, o.sync_hz > 0 ? o.sync_hz : rate_of(gt.stamps_ns)));
-    const std::vector<stream::ImuSample> no_imu;
+    if (!p.gt.empty())
+        out.writer.write(ground_truth_sensor(
+            {.id = kTimedGt, .rate_hz = o.sync_hz > 0 ? o.sync_hz : rate_of(p.gt.stamps_ns)}));
+
+    const std::vector<const StampedFiles*> data = data_sensors(p);
     const auto write_data = [&](std::size_t i, std::uint64_t f, std::size_t n) {
         const StampedFiles& d = *data[i];
-        if (&d == &scans) {
-            const std::vector<stream::Point> points = read_pcd(d.files[n], d.stamps[n]);
-            out.writer.write(stream::RecordMeta{kLidar, f, d.stamps[n]}, stream::PointCloud{points});
-        } else {
-            write_image_file(out.writer, stream::RecordType::Image, {kCamera, f, d.stamps[n]}, d.files[n],
-                             shape);
-        }
+        if (&d == &images)
+            return write_image_file(out.writer, stream::RecordType::Image, {kTimedCamera, f, d.stamps[n]},
+                                    d.files[n], shape);
+        const std::vector<stream::Point> points = read_pcd(d.files[n], d.stamps[n]);
+        out.writer.write(stream::RecordMeta{kTimedLidar, f, d.stamps[n]}, stream::PointCloud{points});
     };
-    write_timed_frames(out.writer, plan, {write_data, kImu, kGt, no_imu, gt, o.sync_hz > 0}, report);
+    const std::vector<stream::ImuSample> no_imu;
+    write_timed_frames(out.writer, p.frames, {write_data, no_imu, p.gt, o.sync_hz > 0}, report);
     return report;
 }
 

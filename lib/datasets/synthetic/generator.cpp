@@ -1,6 +1,7 @@
 #include "datasets/synthetic/generator.hpp"
 
 #include "datasets/common/output.hpp"
+#include "datasets/common/sensors.hpp"
 #include "geometry/se3.hpp"
 
 #include <sstream>
@@ -23,6 +24,12 @@ void set_sensors(GeneratorConfig& c, const std::string& list) {
         else
             throw std::invalid_argument("unknown sensor '" + s + "' (lidar, rgbd, stereo, imu)");
     }
+}
+
+void use_default_view(CameraConfig& camera) {
+    camera.cx = (camera.width - 1) / 2.0;
+    camera.cy = (camera.height - 1) / 2.0;
+    camera.fx = camera.fy = camera.width / (2 * 0.637); // 0.637 = tan(65 deg / 2), rounded
 }
 
 Mounts mounts(const GeneratorConfig& c) {
@@ -53,25 +60,61 @@ enum : std::uint16_t {
     kGt = 7
 };
 
-stream::SensorInfo camera_sensor(std::uint16_t id, const std::string& name, const GeneratorConfig& c,
-                                 const Eigen::Isometry3d& mount, stream::PixelFormat format) {
-    stream::SensorInfo s;
-    s.id = id;
-    s.kind = format == stream::PixelFormat::Depth16 ? stream::SensorKind::Depth : stream::SensorKind::Camera;
-    s.name = name;
-    s.rate_hz = c.rate_hz;
-    s.T_body_sensor = geometry::to_stream(mount);
-    s.width = c.camera.width;
-    s.height = c.camera.height;
-    s.format = format;
-    s.camera_model = "pinhole";
-    s.intrinsics = {c.camera.fx, c.camera.fy, c.camera.cx, c.camera.cy};
-    s.distortion_model = "none";
-    if (format == stream::PixelFormat::Depth16) {
-        s.depth_scale = c.camera.depth_scale;
-        s.members = {kRgb};
+stream::SensorInfo camera_info(std::uint16_t id, const std::string& name, const GeneratorConfig& c,
+                               const Eigen::Isometry3d& mount, stream::PixelFormat format) {
+    const CameraConfig& cam = c.camera;
+    return camera_sensor({.id = id,
+                          .name = name,
+                          .shape = {cam.width, cam.height, format},
+                          .rate_hz = c.rate_hz,
+                          .T_body_sensor = geometry::to_stream(mount),
+                          .intrinsics = {cam.fx, cam.fy, cam.cx, cam.cy},
+                          .distortion_model = "none"});
+}
+
+/// The LiDAR, RGB-D camera, stereo pair and IMU that the config switches on, and the ground truth.
+void describe_sensors(stream::Writer& writer, const GeneratorConfig& c, const Mounts& m) {
+    if (c.lidar) {
+        const LidarConfig& l = c.lidar_config;
+        stream::SensorInfo s = lidar_sensor({.id = kLidar,
+                                             .name = "lidar",
+                                             .rate_hz = c.rate_hz,
+                                             .T_body_sensor = geometry::to_stream(m.lidar),
+                                             .beams = l.beams,
+                                             .fov_up_deg = l.fov_up_deg,
+                                             .fov_down_deg = l.fov_down_deg,
+                                             .min_range = l.min_range,
+                                             .max_range = l.max_range});
+        s.extra["range_noise_m"] = std::to_string(l.range_noise);
+        s.extra["point_time"] = "offset from the stamp; each point in the sensor frame of its own time";
+        writer.write(s);
     }
-    return s;
+    if (c.rgbd) {
+        const stream::SensorInfo rgb = camera_info(kRgb, "rgb", c, m.camera, stream::PixelFormat::Rgb8);
+        writer.write(rgb);
+        writer.write(registered_depth_sensor(rgb, kDepth, "depth",
+                                             {c.camera.width, c.camera.height, stream::PixelFormat::Depth16},
+                                             c.camera.depth_scale));
+    }
+    if (c.stereo) {
+        writer.write(camera_info(kLeft, "left", c, m.left, stream::PixelFormat::Mono8));
+        writer.write(camera_info(kRight, "right", c, m.right, stream::PixelFormat::Mono8));
+        writer.write(stereo_pair_sensor({.id = kPair,
+                                         .rate_hz = c.rate_hz,
+                                         .left = kLeft,
+                                         .right = kRight,
+                                         .baseline_m = c.stereo_baseline}));
+    }
+    if (c.imu) {
+        const ImuConfig& i = c.imu_config;
+        writer.write(
+            imu_sensor({.id = kImu,
+                        .name = "imu",
+                        .rate_hz = i.rate_hz,
+                        .noise = {i.gyro_noise, i.gyro_random_walk, i.accel_noise, i.accel_random_walk}}));
+    }
+    writer.write(ground_truth_sensor(
+        {.id = kGt, .rate_hz = c.rate_hz, .source = "exact (the generating trajectory)"}));
 }
 
 template <class T>
@@ -108,60 +151,7 @@ ConvertReport generate(const GeneratorConfig& c, ConvertContext& out) {
                           std::to_string(scene.poles.size()) + " poles";
     begin_stream(out.writer, info, out.provenance);
 
-    if (c.lidar) {
-        stream::SensorInfo s;
-        s.id = kLidar;
-        s.kind = stream::SensorKind::Lidar;
-        s.name = "lidar";
-        s.rate_hz = c.rate_hz;
-        s.T_body_sensor = geometry::to_stream(m.lidar);
-        s.beams = c.lidar_config.beams;
-        s.fov_up_deg = c.lidar_config.fov_up_deg;
-        s.fov_down_deg = c.lidar_config.fov_down_deg;
-        s.min_range = c.lidar_config.min_range;
-        s.max_range = c.lidar_config.max_range;
-        s.extra["range_noise_m"] = std::to_string(c.lidar_config.range_noise);
-        s.extra["point_time"] = "offset from the stamp; each point in the sensor frame of its own time";
-        out.writer.write(s);
-    }
-    if (c.rgbd) {
-        out.writer.write(camera_sensor(kRgb, "rgb", c, m.camera, stream::PixelFormat::Rgb8));
-        out.writer.write(camera_sensor(kDepth, "depth", c, m.camera, stream::PixelFormat::Depth16));
-    }
-    if (c.stereo) {
-        out.writer.write(camera_sensor(kLeft, "left", c, m.left, stream::PixelFormat::Mono8));
-        out.writer.write(camera_sensor(kRight, "right", c, m.right, stream::PixelFormat::Mono8));
-        stream::SensorInfo p;
-        p.id = kPair;
-        p.kind = stream::SensorKind::StereoPair;
-        p.name = "stereo";
-        p.rate_hz = c.rate_hz;
-        p.members = {kLeft, kRight};
-        p.extra["baseline_m"] = std::to_string(c.stereo_baseline);
-        out.writer.write(p);
-    }
-    if (c.imu) {
-        stream::SensorInfo s;
-        s.id = kImu;
-        s.kind = stream::SensorKind::Imu;
-        s.name = "imu";
-        s.rate_hz = c.imu_config.rate_hz;
-        s.gyro_noise = c.imu_config.gyro_noise;
-        s.gyro_random_walk = c.imu_config.gyro_random_walk;
-        s.accel_noise = c.imu_config.accel_noise;
-        s.accel_random_walk = c.imu_config.accel_random_walk;
-        out.writer.write(s);
-    }
-    {
-        stream::SensorInfo s;
-        s.id = kGt;
-        s.kind = stream::SensorKind::GroundTruth;
-        s.name = "groundtruth";
-        s.rate_hz = c.rate_hz;
-        s.reference = "body";
-        s.extra["source"] = "exact (the generating trajectory)";
-        out.writer.write(s);
-    }
+    describe_sensors(out.writer, c, m);
 
     Random lidar_noise(substream_seed(c.seed, 1));
     ImuModel imu(c.imu_config, substream_seed(c.seed, 2));

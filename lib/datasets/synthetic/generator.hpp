@@ -24,6 +24,10 @@ struct GeneratorConfig {
 /// "lidar,rgbd,stereo,imu" (any subset) into the config's switches; throws std::invalid_argument.
 void set_sensors(GeneratorConfig& config, const std::string& list);
 
+/// The camera of `slam-convert synthetic`: the principal point at the image centre, the focal length for a
+/// 65 deg horizontal field of view (fx = fy = width / (2 tan 32.5 deg)).
+void use_default_view(CameraConfig& camera);
+
 /// Mounts: T_body_sensor of the LiDAR (1 m above the body), the RGB-D camera (0.3 m ahead, 0.5 m up, looking
 /// forward; optical frame x right, y down, z forward), and the stereo cameras (left, right) beside it.
 struct Mounts {

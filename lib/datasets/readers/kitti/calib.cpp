@@ -1,5 +1,6 @@
 #include "datasets/readers/kitti/calib.hpp"
 
+#include "datasets/common/matrices.hpp"
 #include "datasets/common/text.hpp"
 
 namespace slamfuse::datasets {
@@ -31,12 +32,7 @@ const std::vector<double>& KittiCalib::get(const std::string& key, std::size_t c
 Eigen::Isometry3d KittiCalib::rigid(const std::string& r_key, const std::string& t_key) const {
     const auto& R = get(r_key, 9);
     const auto& t = get(t_key, 3);
-    Eigen::Matrix3d m;
-    m << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(m).normalized().toRotationMatrix();
-    T.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-    return T;
+    return rigid_from_rows(R.data(), Eigen::Vector3d(t[0], t[1], t[2]));
 }
 
 Projection projection(const std::vector<double>& P) {

@@ -34,6 +34,10 @@ struct RosbagOptions {
 /// for an unknown dataset name.
 RosbagTopics default_topics(const std::string& dataset);
 
+/// Throws OptionError for an option value no conversion takes (a negative `sync_hz`).
+void check_options(const RosbagOptions& options);
+
+/// A bag file, or a folder of the extracted layout (extracted.hpp); check_options first.
 ConvertReport convert_rosbag(const RosbagOptions& options, ConvertContext& out);
 
 } // namespace slamfuse::datasets

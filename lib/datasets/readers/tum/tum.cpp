@@ -3,177 +3,150 @@
 #include "datasets/common/frame_timing.hpp"
 #include "datasets/common/image_file.hpp"
 #include "datasets/common/output.hpp"
-#include "datasets/common/text.hpp"
+#include "datasets/common/sensors.hpp"
 #include "datasets/common/timed_files.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 
-namespace fs = std::filesystem;
-
 namespace slamfuse::datasets {
+namespace {
 
-std::optional<TumCamera> tum_camera_from_name(const std::string& folder) {
-    const std::string name = fs::path(folder).lexically_normal().filename().empty()
-                                 ? fs::path(folder).lexically_normal().parent_path().filename().string()
-                                 : fs::path(folder).lexically_normal().filename().string();
-    if (name.find("freiburg1") != std::string::npos)
-        return TumCamera{{517.3, 516.5, 318.6, 255.3}, {0.2624, -0.9531, -0.0054, 0.0026, 1.1633}, "fr1"};
-    if (name.find("freiburg2") != std::string::npos)
-        return TumCamera{{520.9, 521.0, 325.1, 249.7}, {0.2312, -0.7849, -0.0033, -0.0001, 0.9172}, "fr2"};
-    if (name.find("freiburg3") != std::string::npos)
-        return TumCamera{{535.4, 539.2, 320.1, 247.6}, {}, "fr3"};
-    return std::nullopt;
+enum : std::uint16_t { kRgb = 0, kDepth = 1, kGt = 2, kAccel = 3 };
+
+/// What the folder holds: the RGB-D pairs (index pairs into rgb and depth), the camera, the ground truth
+/// and accelerometer samples when there are any.
+struct TumPlan {
+    FileList rgb, depth;
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    std::vector<std::int64_t> frame_stamps; // the RGB stamp of each pair
+    TumCamera camera;
+    geometry::Trajectory gt;
+    std::vector<stream::ImuSample> accel;
+};
+
+TumCamera choose_camera(const TumOptions& o) {
+    if (!o.camera_file.empty()) return read_tum_camera(o.camera_file);
+    if (auto c = tum_camera_from_name(o.path)) return *c;
+    throw DatasetError(o.path +
+                       ": cannot tell fr1/fr2/fr3 from the folder name (no 'freiburgN'); give --camera FILE");
 }
 
-TumCamera read_tum_camera(const std::string& path) {
-    require_file(path, "camera file");
-    const auto lines = read_lines(path);
-    if (lines.size() != 1) throw DatasetError(path + ": expected one line 'fx fy cx cy [d0 d1 d2 d3 d4]'");
-    const auto v = parse_numbers(lines[0], path);
-    if (v.size() != 4 && v.size() != 9)
-        throw DatasetError(path + ": " + std::to_string(v.size()) +
-                           " numbers, expected 4 or 9 (fx fy cx cy [d0..d4])");
-    TumCamera c{{v[0], v[1], v[2], v[3]}, {v.begin() + 4, v.end()}, path};
-    return c;
+/// accelerometer.txt: `stamp ax ay az`; no gyro (NaN).
+std::vector<stream::ImuSample> read_accelerometer(const std::string& path) {
+    std::vector<stream::ImuSample> accel;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const Line& l : read_lines(path)) {
+        const auto f = split_fields(l.text);
+        if (f.size() != 4) throw DatasetError(at(path, l.number) + ": expected 'timestamp ax ay az'");
+        const auto v = parse_numbers(l, path);
+        stream::ImuSample s{};
+        s.stamp_ns = stamp_at(parse_seconds_ns, f[0], path, l.number);
+        s.gyro = {nan, nan, nan};
+        s.accel = {v[1], v[2], v[3]};
+        accel.push_back(s);
+    }
+    return accel;
 }
+
+TumPlan plan(const TumOptions& o, ConvertReport& report) {
+    TumPlan p;
+    require_dir(o.path, "TUM RGB-D");
+    p.rgb = read_file_list(join(o.path, "rgb.txt"), o.path, kSecondsFileIndex);
+    p.depth = read_file_list(join(o.path, "depth.txt"), o.path, kSecondsFileIndex);
+    if (p.rgb.stamps.empty()) throw DatasetError(join(o.path, "rgb.txt") + ": no images listed");
+    p.pairs = associate(p.rgb.stamps, p.depth.stamps, std::llround(o.max_difference_s * 1e9),
+                        std::llround(o.offset_s * 1e9));
+    if (p.pairs.empty())
+        throw DatasetError(join(o.path, "depth.txt") + ": no depth image within " +
+                           std::to_string(o.max_difference_s) + " s of any image of rgb.txt");
+    if (p.pairs.size() < p.rgb.stamps.size())
+        report.warnings.push_back(
+            std::to_string(p.rgb.stamps.size() - p.pairs.size()) +
+            " RGB images have no depth image within the maximum difference and are skipped");
+    p.camera = choose_camera(o);
+    if (const std::string gt = join(o.path, "groundtruth.txt"); is_file(gt))
+        p.gt = read_ground_truth(gt);
+    else
+        report.warnings.push_back(gt + ": missing; no ground truth");
+    if (const std::string accel = join(o.path, "accelerometer.txt"); is_file(accel))
+        p.accel = read_accelerometer(accel);
+    for (const auto& [i, j] : p.pairs)
+        p.frame_stamps.push_back(p.rgb.stamps[i]);
+    return p;
+}
+
+stream::StreamInfo stream_info(const TumOptions& o, const TumPlan& p) {
+    stream::StreamInfo info;
+    info.dataset = "tum";
+    info.sequence = folder_name(o.path);
+    info.source = o.path;
+    info.extra["association"] = "associate.py, max difference " + std::to_string(o.max_difference_s) + " s";
+    info.extra["rgb_images"] = std::to_string(p.rgb.stamps.size());
+    info.extra["depth_images"] = std::to_string(p.depth.stamps.size());
+    return info;
+}
+
+/// The colour camera, the depth camera registered to it, the ground truth and the accelerometer.
+void describe_sensors(stream::Writer& writer, const TumOptions& o, const TumPlan& p,
+                      const ImageShape& rgb_shape, const ImageShape& depth_shape) {
+    stream::SensorInfo rgb =
+        camera_sensor({.id = kRgb,
+                       .name = "rgb",
+                       .shape = rgb_shape,
+                       .rate_hz = 30,
+                       .intrinsics = p.camera.intrinsics,
+                       .distortion_model = p.camera.distortion.empty() ? "none" : "radtan",
+                       .distortion = p.camera.distortion});
+    rgb.extra["calibration"] = p.camera.name;
+    writer.write(rgb);
+    stream::SensorInfo depth = registered_depth_sensor(rgb, kDepth, "depth", depth_shape, o.depth_scale);
+    depth.extra["registered_to"] = rgb.name;
+    writer.write(depth);
+    if (!p.gt.empty())
+        writer.write(ground_truth_sensor(
+            {.id = kGt,
+             .rate_hz = 100,
+             .source = "groundtruth.txt (motion capture, pose of the colour camera's optical centre)"}));
+    if (!p.accel.empty()) {
+        stream::SensorInfo a = imu_sensor({.id = kAccel, .name = "accelerometer"});
+        a.extra["gyro"] = "none (NaN)";
+        a.extra["units"] = "accelerometer.txt as recorded (Kinect accelerometer, m/s^2)";
+        writer.write(a);
+    }
+}
+
+} // namespace
 
 ConvertReport convert_tum(const TumOptions& o, ConvertContext& out) {
     ConvertReport report;
-    require_dir(o.path, "TUM RGB-D");
-    const FileList rgb = read_file_list(join(o.path, "rgb.txt"), o.path, false);
-    const FileList depth = read_file_list(join(o.path, "depth.txt"), o.path, false);
-    if (rgb.stamps.empty()) throw DatasetError(join(o.path, "rgb.txt") + ": no images listed");
-    const auto pairs = associate(rgb.stamps, depth.stamps, std::llround(o.max_difference_s * 1e9),
-                                 std::llround(o.offset_s * 1e9));
-    if (pairs.empty())
-        throw DatasetError(join(o.path, "depth.txt") + ": no depth image within " +
-                           std::to_string(o.max_difference_s) + " s of any image of rgb.txt");
-    if (pairs.size() < rgb.stamps.size())
-        report.warnings.push_back(
-            std::to_string(rgb.stamps.size() - pairs.size()) +
-            " RGB images have no depth image within the maximum difference and are skipped");
+    const TumPlan p = plan(o, report);
+    const ImageShape rgb_shape = probe_image(p.rgb.files[p.pairs[0].first], stream::PixelFormat::Rgb8);
+    const ImageShape depth_shape =
+        probe_image(p.depth.files[p.pairs[0].second], stream::PixelFormat::Depth16);
 
-    TumCamera camera;
-    if (!o.camera_file.empty())
-        camera = read_tum_camera(o.camera_file);
-    else if (auto c = tum_camera_from_name(o.path))
-        camera = *c;
-    else
-        throw DatasetError(
-            o.path + ": cannot tell fr1/fr2/fr3 from the folder name (no 'freiburgN'); give --camera FILE");
+    begin_stream(out.writer, stream_info(o, p), out.provenance);
+    describe_sensors(out.writer, o, p, rgb_shape, depth_shape);
 
-    geometry::Trajectory gt;
-    if (const std::string p = join(o.path, "groundtruth.txt"); is_file(p))
-        gt = read_ground_truth(p);
-    else
-        report.warnings.push_back(p + ": missing; no ground truth");
-
-    std::vector<stream::ImuSample> accel;
-    if (const std::string p = join(o.path, "accelerometer.txt"); is_file(p)) {
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        for (const Line& l : read_lines(p)) {
-            const auto f = split_fields(l.text);
-            if (f.size() != 4) throw DatasetError(at(p, l.number) + ": expected 'timestamp ax ay az'");
-            const auto v = parse_numbers(l, p);
-            stream::ImuSample s{};
-            try {
-                s.stamp_ns = parse_seconds_ns(f[0]);
-            } catch (const std::invalid_argument& e) {
-                throw DatasetError(at(p, l.number) + ": " + e.what());
-            }
-            s.gyro = {nan, nan, nan};
-            s.accel = {v[1], v[2], v[3]};
-            accel.push_back(s);
-        }
-    }
-
-    std::vector<std::int64_t> frame_stamps;
-    for (const auto& [i, j] : pairs)
-        frame_stamps.push_back(rgb.stamps[i]);
-
-    const ImageShape rgb_shape = probe_image(rgb.files[pairs[0].first], stream::PixelFormat::Rgb8);
-    const ImageShape depth_shape = probe_image(depth.files[pairs[0].second], stream::PixelFormat::Depth16);
-
-    stream::StreamInfo info;
-    info.dataset = "tum";
-    info.sequence = fs::path(o.path).lexically_normal().filename().string();
-    if (info.sequence.empty())
-        info.sequence = fs::path(o.path).lexically_normal().parent_path().filename().string();
-    info.source = o.path;
-    info.extra["association"] = "associate.py, max difference " + std::to_string(o.max_difference_s) + " s";
-    info.extra["rgb_images"] = std::to_string(rgb.stamps.size());
-    info.extra["depth_images"] = std::to_string(depth.stamps.size());
-    begin_stream(out.writer, info, out.provenance);
-
-    enum : std::uint16_t { kRgb = 0, kDepth = 1, kGt = 2, kAccel = 3 };
-    stream::SensorInfo cam;
-    cam.id = kRgb;
-    cam.kind = stream::SensorKind::Camera;
-    cam.name = "rgb";
-    cam.rate_hz = 30;
-    cam.width = rgb_shape.width;
-    cam.height = rgb_shape.height;
-    cam.format = stream::PixelFormat::Rgb8;
-    cam.camera_model = "pinhole";
-    cam.intrinsics = camera.intrinsics;
-    cam.distortion_model = camera.distortion.empty() ? "none" : "radtan";
-    cam.distortion = camera.distortion;
-    cam.extra["calibration"] = camera.name;
-    out.writer.write(cam);
-    stream::SensorInfo dep = cam;
-    dep.id = kDepth;
-    dep.kind = stream::SensorKind::Depth;
-    dep.name = "depth";
-    dep.width = depth_shape.width;
-    dep.height = depth_shape.height;
-    dep.format = stream::PixelFormat::Depth16;
-    dep.depth_scale = o.depth_scale;
-    dep.members = {kRgb};
-    dep.extra["registered_to"] = "rgb";
-    out.writer.write(dep);
-    if (!gt.empty()) {
-        stream::SensorInfo g;
-        g.id = kGt;
-        g.kind = stream::SensorKind::GroundTruth;
-        g.name = "groundtruth";
-        g.rate_hz = 100;
-        g.reference = "body";
-        g.extra["source"] = "groundtruth.txt (motion capture, pose of the colour camera's optical centre)";
-        out.writer.write(g);
-    }
-    if (!accel.empty()) {
-        stream::SensorInfo a;
-        a.id = kAccel;
-        a.kind = stream::SensorKind::Imu;
-        a.name = "accelerometer";
-        a.extra["gyro"] = "none (NaN)";
-        a.extra["units"] = "accelerometer.txt as recorded (Kinect accelerometer, m/s^2)";
-        out.writer.write(a);
-    }
-
-    const auto gt_bounds = batch_bounds(gt.stamps_ns, frame_stamps);
+    const auto gt_bounds = batch_bounds(p.gt.stamps_ns, p.frame_stamps);
     std::vector<std::int64_t> accel_stamps;
-    for (const auto& s : accel)
+    for (const auto& s : p.accel)
         accel_stamps.push_back(s.stamp_ns);
-    const auto accel_bounds = batch_bounds(accel_stamps, frame_stamps);
-    const std::size_t n = frame_stamps.size();
+    const auto accel_bounds = batch_bounds(accel_stamps, p.frame_stamps);
+    const std::size_t n = p.frame_stamps.size();
     for (std::size_t f = 0; f < n; ++f) {
-        write_imu(out.writer, kAccel, f, frame_stamps[f], accel, accel_bounds[f], accel_bounds[f + 1]);
-        write_poses(out.writer, kGt, f, gt, gt_bounds[f], gt_bounds[f + 1]);
-        const auto [i, j] = pairs[f];
-        write_image_file(out.writer, stream::RecordType::Image, {kRgb, f, rgb.stamps[i]}, rgb.files[i],
+        write_imu(out.writer, kAccel, f, p.frame_stamps[f], p.accel, accel_bounds[f], accel_bounds[f + 1]);
+        write_poses(out.writer, kGt, f, p.gt, gt_bounds[f], gt_bounds[f + 1]);
+        const auto [i, j] = p.pairs[f];
+        write_image_file(out.writer, stream::RecordType::Image, {kRgb, f, p.rgb.stamps[i]}, p.rgb.files[i],
                          rgb_shape);
-        write_image_file(out.writer, stream::RecordType::Depth, {kDepth, f, depth.stamps[j]}, depth.files[j],
-                         depth_shape, o.depth_scale);
+        write_image_file(out.writer, stream::RecordType::Depth, {kDepth, f, p.depth.stamps[j]},
+                         p.depth.files[j], depth_shape, o.depth_scale);
         ++report.frames;
     }
     // Ground truth after the last frame still belongs to the sequence: it goes with the last frame.
-    write_poses(out.writer, kGt, n - 1, gt, gt_bounds[n], gt_bounds[n + 1]);
-    if (accel_bounds[n + 1] > accel_bounds[n])
-        report.warnings.push_back(std::to_string(accel_bounds[n + 1] - accel_bounds[n]) +
-                                  " accelerometer samples after the last frame are left out");
+    write_poses(out.writer, kGt, n - 1, p.gt, gt_bounds[n], gt_bounds[n + 1]);
+    warn_after_last_frame(accel_bounds, "accelerometer samples", report);
     return report;
 }
 

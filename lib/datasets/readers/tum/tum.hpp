@@ -1,8 +1,8 @@
 #pragma once
 // TUM RGB-D folders: rgb.txt, depth.txt (`stamp path` per line), groundtruth.txt (TUM trajectory of the
 // colour camera's optical centre), accelerometer.txt (`stamp ax ay az`, optional).
-// RGB and depth are associated as the benchmark's associate.py does (common/frame_timing.hpp); each frame is one pair,
-// stamped with the RGB time. Body frame = the colour camera; depth is registered to it.
+// RGB and depth are associated as the benchmark's associate.py does (common/frame_timing.hpp); each frame is
+// one pair, stamped with the RGB time. Body frame = the colour camera; depth is registered to it.
 #include "datasets/common/convert.hpp"
 
 #include <array>
