@@ -1,0 +1,52 @@
+#pragma once
+// The subcommands of slam-convert, one file each: each adds its options to the app and says what runs
+// when it was chosen.
+#include "cli/options.hpp"
+#include "datasets/common/convert.hpp"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace slamfuse::convert_tool {
+
+/// The command line, for the provenance record.
+struct Invocation {
+    int argc;
+    char** argv;
+};
+
+struct Subcommand {
+    CLI::App* app;
+    std::function<int()> run; // after parsing, when `app` was chosen
+};
+
+Subcommand add_info(CLI::App& app);
+Subcommand add_kitti(CLI::App& app, const Invocation& invocation);
+Subcommand add_tum(CLI::App& app, const Invocation& invocation);
+Subcommand add_euroc(CLI::App& app, const Invocation& invocation);
+Subcommand add_uzh_fpv(CLI::App& app, const Invocation& invocation);
+/// rosbag, newer-college, darpa-subt.
+std::vector<Subcommand> add_bags(CLI::App& app, const Invocation& invocation);
+Subcommand add_synthetic(CLI::App& app, const Invocation& invocation);
+Subcommand add_export(CLI::App& app);
+
+using Reader = std::function<datasets::ConvertReport(datasets::ConvertContext&)>;
+/// Runs one reader into the output and prints its warnings; the end record goes out only when the reader
+/// succeeded. The library's OptionError is a usage error.
+int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader);
+
+/// A conversion subcommand: `cmd` with its options bound to `options`, then -o; it runs
+/// `reader(*options, context)` through convert().
+template <class Options, class ReaderFunction>
+Subcommand conversion(CLI::App* cmd, std::shared_ptr<Options> options, const Invocation& invocation,
+                      ReaderFunction reader) {
+    const auto io = std::make_shared<cli::StreamOptions>();
+    cli::add_output(*cmd, *io);
+    return {cmd, [=] {
+                return convert(*io, invocation,
+                               [&](datasets::ConvertContext& c) { return reader(*options, c); });
+            }};
+}
+
+} // namespace slamfuse::convert_tool
