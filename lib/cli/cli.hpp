@@ -10,14 +10,7 @@
 
 namespace slamfuse::cli {
 
-// The error kinds and exit codes (UsageError, Failure, kUsage, ...) are in errors/errors.hpp. The
-// spellings cli::UsageError etc. remain for the tools until every tool uses the plain ones.
-using slamfuse::Failure;
-using slamfuse::kCorrupt;
-using slamfuse::kFailure;
-using slamfuse::kOk;
-using slamfuse::kUsage;
-using slamfuse::UsageError;
+// The error kinds and exit codes (UsageError, Failure, kUsage, ...) are in errors/errors.hpp.
 
 /// Runs a tool's body through report_errors (errors/report.hpp: one error line, its exit code) and
 /// remembers the tool's name for warnings and notes.

@@ -1,7 +1,7 @@
 #pragma once
 // slam-convert synthetic: a known trajectory through a procedural scene, with LiDAR, RGB-D, stereo and IMU.
 // Body frame: x forward, y left, z up, at the trajectory's height; sensor mounts are fixed (extrinsics()).
-#include "datasets/convert.hpp"
+#include "datasets/common/convert.hpp"
 #include "datasets/synthetic/imu.hpp"
 #include "datasets/synthetic/render.hpp"
 #include "datasets/synthetic/scene.hpp"
@@ -23,6 +23,10 @@ struct GeneratorConfig {
 
 /// "lidar,rgbd,stereo,imu" (any subset) into the config's switches; throws std::invalid_argument.
 void set_sensors(GeneratorConfig& config, const std::string& list);
+
+/// The camera of `slam-convert synthetic`: the principal point at the image centre, the focal length for a
+/// 65 deg horizontal field of view (fx = fy = width / (2 tan 32.5 deg)).
+void use_default_view(CameraConfig& camera);
 
 /// Mounts: T_body_sensor of the LiDAR (1 m above the body), the RGB-D camera (0.3 m ahead, 0.5 m up, looking
 /// forward; optical frame x right, y down, z forward), and the stereo cameras (left, right) beside it.

@@ -1,0 +1,19 @@
+#include "subcommands.hpp"
+
+#include "datasets/common/errors.hpp"
+#include "stream/writer.hpp"
+
+namespace slamfuse::convert_tool {
+
+int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader) {
+    stream::Writer writer(cli::open_output(io.output, io.force));
+    datasets::ConvertContext context{writer, cli::provenance(invocation.argc, invocation.argv)};
+    const datasets::ConvertReport report =
+        reader(context); // a DatasetError exits 1 (a UsageError 2), with no end record
+    writer.finish();
+    for (const std::string& w : report.warnings)
+        cli::warn(w);
+    return kOk;
+}
+
+} // namespace slamfuse::convert_tool
