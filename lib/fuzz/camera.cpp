@@ -31,14 +31,21 @@ template <class F> void rows_parallel(int rows, std::uint64_t seed, F body) {
     });
 }
 
-void add_noise(const cv::Mat& src, cv::Mat& dst, double mean, double stddev, std::uint64_t seed) {
+/// out = clamp(I + n), n ~ N(mean, stddev) per pixel and channel. `draw_8u`: n is first stored in the
+/// image's 8-bit type, so a negative draw becomes 0, as SLAMFuse's CameraSensor::Enhance does (cv::randn
+/// into a CV_8U image, then a saturating add); drawn from our seed, not OpenCV's global generator.
+void add_noise(const cv::Mat& src, cv::Mat& dst, double mean, double stddev, std::uint64_t seed,
+               bool draw_8u) {
     dst.create(src.size(), src.type());
     const int n = src.cols * src.channels();
     rows_parallel(src.rows, seed, [&](int y, Rng& rng) {
         const std::uint8_t* in = src.ptr<std::uint8_t>(y);
         std::uint8_t* out = dst.ptr<std::uint8_t>(y);
-        for (int i = 0; i < n; ++i)
-            out[i] = cv::saturate_cast<std::uint8_t>(in[i] + rng.normal(mean, stddev));
+        for (int i = 0; i < n; ++i) {
+            const double draw = rng.normal(mean, stddev);
+            out[i] = cv::saturate_cast<std::uint8_t>(
+                in[i] + (draw_8u ? cv::saturate_cast<std::uint8_t>(draw) : draw));
+        }
     });
 }
 
@@ -144,7 +151,9 @@ void perturb_camera(const std::string& kind, const Values& v, const cv::Mat& src
         else
             cv::filter2D(src, dst, -1, disc_kernel(r));
     } else if (kind == "noise") {
-        add_noise(src, dst, get(v, "mean"), get(v, "stddev"), seed);
+        add_noise(src, dst, get(v, "mean"), get(v, "stddev"), seed, false);
+    } else if (kind == "slamfuse_noise") {
+        add_noise(src, dst, get(v, "mean"), get(v, "stddev"), seed, true);
     } else if (kind == "salt_pepper") {
         salt_pepper(src, dst, get(v, "fraction"), get(v, "salt"), seed);
     } else if (kind == "jpeg") {
