@@ -2,7 +2,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(JPEG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(slam_fuzz STATIC
-  catalogue.cpp config.cpp schema.cpp selection.cpp camera.cpp jpeg.cpp depth.cpp lidar.cpp imu.cpp fuzzer.cpp)
+  catalogue.cpp config.cpp json_checks.cpp slamfuse_format.cpp schema.cpp selection.cpp camera.cpp jpeg.cpp depth.cpp lidar.cpp imu.cpp fuzzer.cpp)
 # No opencv_imgcodecs here: it drags in ~120 shared libraries and half a second of start-up.
 target_link_libraries(slam_fuzz PUBLIC slam_stream opencv_core opencv_imgproc
                       PRIVATE JPEG::JPEG nlohmann_json::nlohmann_json)

@@ -1,7 +1,10 @@
-// Parser of both config formats. Every check names the JSON path of the offending value.
+// Parser of the native config format; SLAMFuse's format is read by slamfuse_format.cpp. Every check
+// names the JSON path of the offending value.
 #include "fuzz/config.hpp"
 
 #include "fuzz/catalogue.hpp"
+#include "fuzz/json_checks.hpp"
+#include "fuzz/slamfuse_format.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -29,19 +32,6 @@ std::optional<double> Param::at(std::uint64_t frame_id, double position) const {
 }
 
 namespace {
-
-std::string type_of(const json& j) {
-    if (j.is_number()) return "a number";
-    if (j.is_string()) return "a string";
-    if (j.is_boolean()) return "a boolean";
-    if (j.is_array()) return "an array";
-    if (j.is_object()) return "an object";
-    return "null";
-}
-
-[[noreturn]] void fail(const std::string& path, const std::string& message) {
-    throw ConfigError(path, message);
-}
 
 void expect_object(const json& j, const std::string& path, const std::set<std::string>& allowed) {
     if (!j.is_object()) fail(path, "expected an object, got " + type_of(j));
@@ -79,14 +69,7 @@ const json* find(const json& j, const char* key) {
 
 /// A value checked against its spec: in range, integer where required.
 double checked(const ParamSpec& spec, const json& j, const std::string& path) {
-    const double v = number(j, path);
-    if (v < spec.min || v > spec.max) {
-        std::ostringstream os;
-        os << "value " << v << " out of range [" << spec.min << ", " << spec.max << "] for " << spec.name;
-        fail(path, os.str());
-    }
-    if (spec.integer && v != std::floor(v)) fail(path, spec.name + " must be an integer, got " + j.dump());
-    return v;
+    return in_range(spec, number(j, path), path);
 }
 
 Param parse_param(const ParamSpec& spec, const json& j, const std::string& path) {
@@ -301,64 +284,10 @@ Config parse_native(const json& j) {
     }
     c.seed = parse_seed(j);
     const json* rules = find(j, "rules");
-    if (!rules) fail("$", "needs \"rules\" (or SLAMFuse's \"frames\")");
+    if (!rules) fail("$", "needs \"rules\" (or, in SLAMFuse's format, \"frames\")");
     if (!rules->is_array()) fail("$.rules", "expected an array, got " + type_of(*rules));
     for (std::size_t i = 0; i < rules->size(); ++i)
         c.rules.push_back(parse_rule((*rules)[i], "$.rules[" + std::to_string(i) + "]", i));
-    return c;
-}
-
-/// SLAMFuse: {"frames": [{"id": 3 | "id_range": [a, b], "camera": ["blur", ...],
-///            "sensor_settings": {"blur": 5 | {"k": 5}, ...}}]}; a bare number is the kind's first parameter.
-Config parse_slamfuse(const json& j) {
-    expect_object(j, "$", {"frames", "seed"});
-    Config c;
-    c.slamfuse_format = true;
-    c.seed = parse_seed(j);
-    const json& frames = j["frames"];
-    if (!frames.is_array()) fail("$.frames", "expected an array, got " + type_of(frames));
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-        const std::string path = "$.frames[" + std::to_string(i) + "]";
-        const json& f = frames[i];
-        expect_object(f, path, {"id", "id_range", "camera", "sensor_settings"});
-        Rule r;
-        r.path = path;
-        r.name = "frames[" + std::to_string(i) + "]";
-        r.kinds = {"camera"};
-        if (const json* id = find(f, "id")) r.frames.ids.push_back(count(*id, path + ".id"));
-        if (const json* range = find(f, "id_range"))
-            r.frames.id_ranges.push_back(parse_id_range(*range, path + ".id_range"));
-        if (r.frames.all()) fail(path, "needs \"id\" or \"id_range\"");
-        const json* filters = find(f, "camera");
-        if (!filters) fail(path, "needs \"camera\": [filter names]");
-        if (!filters->is_array()) fail(path + ".camera", "expected an array of filter names");
-        const json* settings = find(f, "sensor_settings");
-        if (settings && !settings->is_object()) fail(path + ".sensor_settings", "expected an object");
-        if (settings)
-            for (const auto& [key, value] : settings->items()) {
-                bool listed = false;
-                for (const auto& name : *filters)
-                    listed |= name.is_string() && name.get<std::string>() == key;
-                if (!listed) fail(path + ".sensor_settings." + key, "setting for a filter not in \"camera\"");
-            }
-        for (std::size_t k = 0; k < filters->size(); ++k) {
-            const std::string fp = path + ".camera[" + std::to_string(k) + "]";
-            const std::string kind = text((*filters)[k], fp);
-            const KindSpec* spec = find_kind(kind);
-            if (!spec || spec->family != Family::Camera) fail(fp, "unknown camera filter \"" + kind + "\"");
-            json params = json::object();
-            const std::string sp = path + ".sensor_settings." + kind;
-            if (settings && settings->contains(kind)) {
-                const json& v = (*settings)[kind];
-                if (v.is_object())
-                    params = v;
-                else if (!spec->params.empty())
-                    params[spec->params.front().name] = v;
-            }
-            r.perturb.push_back(parse_perturbation(kind, params, sp, fp));
-        }
-        c.rules.push_back(std::move(r));
-    }
     return c;
 }
 
@@ -372,7 +301,7 @@ Config parse_config(const std::string& json_text) {
         throw ConfigError("$", std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) fail("$", "expected an object, got " + type_of(j));
-    if (j.contains("frames") && !j.contains("rules")) return parse_slamfuse(j);
+    if (j.contains("frames") && !j.contains("rules")) return parse_slamfuse_format(j);
     return parse_native(j);
 }
 

@@ -81,7 +81,8 @@ struct Config {
     int version = kSchemaVersion;
     std::uint64_t seed = 0;
     std::vector<Rule> rules;
-    bool slamfuse_format = false; // read from SLAMFuse's own `frames: [...]` format
+    bool slamfuse_format = false;      // read from SLAMFuse's own `frames: [...]` format
+    std::vector<std::string> warnings; // "$.path: message": what the config asks for and is not done
 };
 
 /// Parses and validates the JSON text of a config (either format). Throws ConfigError.

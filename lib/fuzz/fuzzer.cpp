@@ -392,7 +392,9 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
 std::string Fuzzer::explain(const std::map<std::uint16_t, SensorInfo>& sensors) {
     std::ostringstream os;
     os << "seed " << config_.seed << ", " << config_.rules.size() << " rule(s)";
-    if (config_.slamfuse_format) os << " (SLAMFuse format)";
+    if (config_.slamfuse_format)
+        os << " (SLAMFuse format: its frame id n, counted from 1, is frame id n - 1 here; frames below are "
+              "this stream's ids)";
     if (index_)
         os << "; stream time 0 = first data record, duration "
            << static_cast<double>(index_->last_ns - index_->first_ns) * 1e-9 << " s";

@@ -69,15 +69,34 @@ json array_of(json items) {
     return {{"type", "array"}, {"items", items}};
 }
 
+/// SLAMFuse's format: every entry key but id, id_range and sensor_settings is a sensor name with its
+/// list of filters; sensor_settings holds per sensor name the fields of SLAMFuse's FilterSettings.
+json slamfuse_format() {
+    const json number = {{"type", "number"}};
+    const json integer = {{"type", "integer"}};
+    json fields = {{"mean", number},         {"standard_deviation", number},
+                   {"kernel_size", integer}, {"brightness", number},
+                   {"contrast", number},     {"density", number},
+                   {"saturation", number},   {"width", integer},
+                   {"height", integer}};
+    json settings = {{"type", "object"},
+                     {"additionalProperties", {{"type", "object"}, {"properties", fields}}}};
+    const json id = {{"type", "integer"}, {"minimum", 1}};
+    json entry = {{"type", "object"},
+                  {"properties", {{"id", id}, {"id_range", pair_of(id, id)}, {"sensor_settings", settings}}},
+                  {"additionalProperties", array_of({{"type", "string"}})}};
+    return {{"description", "SLAMFuse's own format (frame ids from 1; filters per sensor name)"},
+            {"type", "object"},
+            {"properties", {{"seed", natural()}, {"frames", array_of(entry)}, {"sensor_settings", settings}}},
+            {"required", {"frames"}}};
+}
+
 } // namespace
 
 std::string json_schema() {
     json kinds = json::array();
-    json camera_kinds = json::array();
-    for (const auto& k : catalogue()) {
+    for (const auto& k : catalogue())
         kinds.push_back(perturbation(k));
-        if (k.family == Family::Camera) camera_kinds.push_back(k.name);
-    }
     const json seconds = {{"type", "number"}, {"minimum", 0}};
     json every_object = object({{"n", {{"type", "integer"}, {"minimum", 1}}}, {"offset", natural()}}, {"n"});
     json every = {{"oneOf", json::array({json{{"type", "integer"}, {"minimum", 1}}, every_object})}};
@@ -104,13 +123,7 @@ std::string json_schema() {
     json native =
         object({{"schema", {{"const", "slamfuse.fuzz/1"}}}, {"seed", natural()}, {"rules", array_of(rule)}},
                {"rules"});
-    json slamfuse_frame = object({{"id", natural()},
-                                  {"id_range", pair_of(natural(), natural())},
-                                  {"camera", array_of({{"enum", camera_kinds}})},
-                                  {"sensor_settings", {{"type", "object"}}}},
-                                 {"camera"});
-    json slamfuse = object({{"seed", natural()}, {"frames", array_of(slamfuse_frame)}}, {"frames"});
-    slamfuse["description"] = "SLAMFuse's own format";
+    json slamfuse = slamfuse_format();
     json schema = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
                    {"$id", "slamfuse.fuzz/1"},
                    {"title", "slam-fuzz configuration (docs/fuzz-config.md)"}};

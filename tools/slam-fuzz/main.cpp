@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
         if (threads > 0) cv::setNumThreads(threads);
         try {
             const fuzz::Config config = fuzz::load_config(config_path);
+            for (const auto& warning : config.warnings)
+                cli::warn("config " + warning);
             return fuzz_stream(config, io, explain, argc, argv);
         } catch (const fuzz::ConfigError& e) {
             throw UsageError(std::string("config ") + e.what());
