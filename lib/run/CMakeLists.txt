@@ -10,6 +10,7 @@ target_link_libraries(slam_adapter PUBLIC slam_algorithm slam_errors slam_stream
 
 # The driver side: slam-run's drive loop, adapter processes, containers, parameter sources.
 if(NOT SLAMFUSE_ADAPTER_ONLY)
-  add_library(slam_run STATIC docker.cpp drive.cpp param_sources.cpp process.cpp remote_runner.cpp shm_place.cpp)
+  add_library(slam_run STATIC docker.cpp drive.cpp exit_watch.cpp param_sources.cpp process.cpp remote_runner.cpp
+    shm_place.cpp stderr_tail.cpp)
   target_link_libraries(slam_run PUBLIC slam_adapter PRIVATE nlohmann_json::nlohmann_json)
 endif()

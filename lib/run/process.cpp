@@ -58,36 +58,52 @@ pid_t spawn(const std::vector<std::string>& argv, int in, int out, int err) {
 
 } // namespace
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
-    int to_child[2], from_child[2];
-    make_pipe(to_child);
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, ChildOptions options) {
+    int fds[6] = {-1, -1, -1, -1, -1, -1}; // to the child, from it, its stderr
+    const auto close_all = [&] {
+        for (int fd : fds)
+            if (fd >= 0) ::close(fd);
+    };
     try {
-        make_pipe(from_child);
+        make_pipe(fds);
+        make_pipe(fds + 2);
+        if (options.keep_stderr) make_pipe(fds + 4);
+        pid_ = spawn(argv, fds[0], fds[3], fds[5]);
     } catch (...) {
-        ::close(to_child[0]);
-        ::close(to_child[1]);
+        close_all();
         throw;
     }
-    try {
-        pid_ = spawn(argv, to_child[0], from_child[1], -1);
-    } catch (...) {
-        for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]})
-            ::close(fd);
-        throw;
+    ::close(fds[0]);
+    ::close(fds[3]);
+    in_ = fds[1];
+    out_ = fds[2];
+    if (options.keep_stderr) {
+        ::close(fds[5]);
+        stderr_ = std::make_unique<StderrTail>(fds[4], options.stderr_sink);
     }
-    ::close(to_child[0]);
-    ::close(from_child[1]);
-    in_ = to_child[1];
-    out_ = from_child[0];
+    watch_ = std::make_unique<ExitWatch>(pid_, [this, on_exit = std::move(options.on_exit)] {
+        exited_ = true;
+        kill();
+        if (on_exit) on_exit();
+    });
 }
 
 ChildProcess::~ChildProcess() {
+    end();
+    if (out_ >= 0) ::close(out_);
+}
+
+void ChildProcess::end() {
     close_stdin();
     if (!reaped_) {
         kill();
         wait();
     }
-    if (out_ >= 0) ::close(out_);
+    watch_.reset();
+}
+
+std::string ChildProcess::stderr_tail(std::chrono::milliseconds grace) {
+    return stderr_ ? stderr_->text(grace) : std::string();
 }
 
 void ChildProcess::close_stdin() {

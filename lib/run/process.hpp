@@ -1,17 +1,32 @@
 #pragma once
-// A child process with pipes to its stdin and stdout (stderr is shared with ours, so its messages show).
+// A child process with pipes to its stdin and stdout (stderr is shared with ours, so its messages show,
+// and optionally its last lines are kept for a failure message).
+#include "run/exit_watch.hpp"
+#include "run/stderr_tail.hpp"
+
 #include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
 #include <string>
 #include <sys/types.h>
 #include <vector>
 
 namespace slamfuse::run {
 
+struct ChildOptions {
+    bool keep_stderr = false;      // pass its stderr through a StderrTail (else it is ours)
+    std::function<void()> on_exit; // called on a thread of its own the moment the child ends
+    int stderr_sink = 2;           // where a kept stderr is passed through to; -1: nowhere
+};
+
 class ChildProcess {
   public:
-    /// Runs `argv` (argv[0] looked up on PATH) in its own process group. Throws std::system_error.
-    explicit ChildProcess(const std::vector<std::string>& argv);
-    ~ChildProcess(); // kills and reaps the child if it is still running
+    /// Runs `argv` (argv[0] looked up on PATH) in its own process group. When the child ends, the rest of
+    /// its group is killed (helpers it left behind would hold its pipes open), then `on_exit` is called.
+    /// Throws std::system_error.
+    explicit ChildProcess(const std::vector<std::string>& argv, ChildOptions options = {});
+    ~ChildProcess(); // end()
     ChildProcess(const ChildProcess&) = delete;
     ChildProcess& operator=(const ChildProcess&) = delete;
 
@@ -26,12 +41,21 @@ class ChildProcess {
     int wait();
     /// "exited with status 3", "killed by signal 11 (SEGV)".
     std::string describe_exit();
+    /// Whether it has ended (without waiting; it may not be reaped yet).
+    bool exited() const { return exited_; }
+    /// Its last stderr lines joined by " | ", once its stderr has ended or `grace` has passed ("" unless
+    /// keep_stderr).
+    std::string stderr_tail(std::chrono::milliseconds grace = std::chrono::seconds(1));
+    /// Kills it if it still runs, reaps it, and returns once on_exit has returned.
+    void end();
 
   private:
     pid_t pid_ = -1;
     int in_ = -1, out_ = -1;
-    std::atomic<bool> reaped_{false};
+    std::atomic<bool> reaped_{false}, exited_{false};
     int status_ = 0;
+    std::unique_ptr<StderrTail> stderr_;
+    std::unique_ptr<ExitWatch> watch_;
 };
 
 /// The words of a command line, split like a POSIX shell does for plain words and '...'/"..." quotes.

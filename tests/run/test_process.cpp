@@ -1,5 +1,7 @@
 #include "run/process.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <doctest/doctest.h>
 #include <unistd.h>
 
@@ -43,4 +45,34 @@ TEST_CASE("process: a child's stdin and stdout are pipes") {
     CHECK(c.status == 4);
     CHECK(c.out == "out\n");
     CHECK(c.err == "err\n");
+}
+
+TEST_CASE("process: the last lines of a child's stderr are kept, and its end is noticed at once") {
+    std::atomic<bool> told{false};
+    // The helper `sleep` holds the pipes open; the child's end kills it with the rest of its group.
+    run::ChildProcess p({"sh", "-c", "sleep 30 & printf 'a\\nb\\nc' >&2; exit 3"},
+                        {.keep_stderr = true, .on_exit = [&] { told = true; }, .stderr_sink = -1});
+    const auto t0 = std::chrono::steady_clock::now();
+    char c = 0;
+    CHECK(::read(p.stdout_fd(), &c, 1) == 0); // the end of its output, not 30 s later
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+    CHECK(p.stderr_tail() == "a | b | c");
+    CHECK(p.describe_exit() == "exited with status 3");
+    p.end();
+    CHECK(told);
+    CHECK(p.exited());
+}
+
+TEST_CASE("process: the stderr tail keeps 20 lines and 4 KiB at most") {
+    run::ChildProcess lines({"sh", "-c", "seq 1 50 >&2"},
+                            {.keep_stderr = true, .on_exit = {}, .stderr_sink = -1});
+    lines.wait();
+    std::string expected = "31";
+    for (int i = 32; i <= 50; ++i)
+        expected += " | " + std::to_string(i);
+    CHECK(lines.stderr_tail() == expected);
+    run::ChildProcess bytes({"sh", "-c", "head -c 10000 /dev/zero | tr '\\0' x >&2"},
+                            {.keep_stderr = true, .on_exit = {}, .stderr_sink = -1});
+    bytes.wait();
+    CHECK(bytes.stderr_tail() == std::string(4096, 'x'));
 }
