@@ -87,11 +87,16 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
 
     const algorithm::AlgorithmInfo* info = nullptr;
     std::unique_ptr<Runner> runner;
-    std::string refusal;
+    std::string refusal, setup_error; // a bad request; the algorithm's own set-up failing
     try {
         info = &choose(algorithm, request);
-        runner =
-            make_local_runner(*info, algorithm::resolve_params(info->params, request.params, info->name));
+        const algorithm::ParamValues params =
+            algorithm::resolve_params(info->params, request.params, info->name);
+        try {
+            runner = make_local_runner(*info, params);
+        } catch (const AlgorithmFailure& e) {
+            setup_error = e.what();
+        }
     } catch (const std::exception& e) {
         refusal = e.what();
     }
@@ -117,6 +122,10 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
     if (!refusal.empty()) {
         write_refusal(out, refusal);
         throw UsageError(refusal);
+    }
+    if (!setup_error.empty()) {
+        write_refusal(out, setup_error);
+        throw Failure(setup_error, kAlgorithmFailed);
     }
     stream::SensorInfo estimate;
     estimate.id = kAdapterEstimateId;

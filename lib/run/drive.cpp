@@ -1,5 +1,6 @@
 #include "run/drive.hpp"
 
+#include "errors/errors.hpp"
 #include "run/clock.hpp"
 
 #include <algorithm>
@@ -29,8 +30,18 @@ class Driver {
   public:
     Driver(stream::Reader& input, stream::StageOutput& output, const RunnerFactory& make,
            const DriveConfig& config)
-        : input_(input), output_(output), make_(make), config_(config), runner_(make()),
-          algorithm_(runner_->name()) {}
+        : input_(input), output_(output), make_(make), config_(config) {
+        try {
+            runner_ = make();
+            algorithm_ = runner_->name();
+        } catch (const std::exception& e) {
+            start_failure_ =
+                stream::Event{stream::EventKind::Error, std::string("did not start: ") + e.what()};
+            summary_.start_failure = start_failure_->message;
+            summary_.start_code = exit_code_of(e);
+            if (const auto* f = dynamic_cast<const AlgorithmFailure*>(&e)) start_failure_->kind = f->kind();
+        }
+    }
 
     DriveSummary run() {
         while (const stream::Record* r = input_.next()) {
@@ -38,6 +49,7 @@ class Driver {
             if (stream::is_sensor_data(r->header.type)) offer(*r);
         }
         flush_timing();
+        if (start_failure_) output_.writer().write({estimate_id(), stream::kNoFrame, 0}, *start_failure_);
         if (runner_) {
             try {
                 if (!begun_) begin(); // no record of a consumed kind came: a required sensor is missing
@@ -55,6 +67,14 @@ class Driver {
     }
 
   private:
+    /// The exit code a start failure calls for: the failure's own, 4 for the algorithm's.
+    static int exit_code_of(const std::exception& e) {
+        if (dynamic_cast<const AlgorithmFailure*>(&e)) return kAlgorithmFailed;
+        if (dynamic_cast<const UsageError*>(&e)) return kUsage;
+        if (const auto* f = dynamic_cast<const Failure*>(&e)) return f->code();
+        return kFailure;
+    }
+
     void offer(const stream::Record& r) {
         const std::uint64_t frame = r.header.frame_id;
         if (frame < config_.from_frame) return;
@@ -149,6 +169,7 @@ class Driver {
     const DriveConfig& config_;
     std::unique_ptr<Runner> runner_;
     std::string algorithm_;
+    std::optional<stream::Event> start_failure_;
     std::optional<stream::SensorInfo> estimate_;
     bool begun_ = false;
     bool restart_pending_ = false;

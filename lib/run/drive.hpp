@@ -27,10 +27,13 @@ struct DriveSummary {
     std::uint64_t failures = 0;    // crashes, timeouts, errors
     std::uint64_t restarts = 0;
     std::string first_failure; // "frame 12: adapter killed by signal 11 (SIGSEGV) ..."
+    std::string start_failure; // "did not start: adapter 'false' exited with status 1 before its handshake"
+    int start_code = 0;        // then the exit code it calls for (errors.hpp: 5, 4 or 2)
 };
 
-/// Runs `make()`'s algorithm over the whole input. Throws what `make()` throws at the start (nothing is
-/// written then but the stream header), and input faults (StreamError) after forwarding every good record.
+/// Runs `make()`'s algorithm over the whole input. When `make()` throws (the algorithm did not start),
+/// the input is still forwarded, with an event saying why at the end and the end record, and the summary
+/// says so. Throws input faults (StreamError) after forwarding every good record.
 DriveSummary drive(stream::Reader& input, stream::StageOutput& output, const RunnerFactory& make,
                    const DriveConfig& config);
 

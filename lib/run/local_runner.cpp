@@ -9,8 +9,9 @@ namespace {
 
 class LocalRunner final : public Runner {
   public:
-    LocalRunner(const algorithm::AlgorithmInfo& info, const algorithm::ParamValues& params)
-        : info_(info), algorithm_(info.make(params)) {}
+    LocalRunner(const algorithm::AlgorithmInfo& info, const algorithm::ParamValues& params) : info_(info) {
+        guard([&] { algorithm_ = info.make(params); }); // its set-up: loading a model, a vocabulary
+    }
     const std::string& name() const override { return info_.name; }
     bool consumes(stream::SensorKind kind) const override { return algorithm::consumes(info_, kind); }
 

@@ -5,6 +5,7 @@
 #include "run/fifo.hpp"
 #include "run/process.hpp"
 #include "run/protocol.hpp"
+#include "run/stderr_tail.hpp"
 #include "stream/error.hpp"
 #include "stream/writer.hpp"
 
@@ -17,6 +18,7 @@
 #include <deque>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -46,13 +48,25 @@ struct Inbox {
     std::deque<Message> messages;
     bool ended = false;
     bool complete = false; // the adapter's stream ended with its end record
-    std::string error;     // why its output was unreadable
+    std::string error;     // why its output was unreadable ("" also when it wrote nothing at all)
+    bool exited = false;   // the adapter process has ended (its output may still be draining)
 };
+
+/// How long the output of an adapter that has ended may take to drain to its end (something outside
+/// its process group, such as a container, may hold the pipe open).
+constexpr auto kDrainGrace = std::chrono::seconds(2);
+
+std::string seconds(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", s);
+    return buf;
+}
 
 class RemoteRunner final : public Runner {
   public:
     explicit RemoteRunner(const RemoteOptions& options)
-        : options_(options), child_(options.command), writer_(child_.stdin_fd(), {.payload_crc = false}) {
+        : options_(options), child_(options.command, {.keep_stderr = true, .on_exit = [this] { exited(); }}),
+          writer_(child_.stdin_fd(), {.payload_crc = false}) {
         reader_ = std::thread([this] { read_replies(); });
         watchdog_ = std::thread([this] { watch(); });
     }
@@ -63,7 +77,7 @@ class RemoteRunner final : public Runner {
             stopping_ = true;
         }
         watch_cv_.notify_all();
-        child_.kill();                              // its pipes close, so the reader thread ends
+        child_.end();                               // its pipes close, so the reader thread ends
         if (!fifo_up_.empty()) poke_fifo(fifo_up_); // and its FIFO, which a container may hold open
         reader_.join();
         watchdog_.join();
@@ -149,7 +163,7 @@ class RemoteRunner final : public Runner {
         request_ = Request{.algorithm = options_.algorithm, .params = options_.params};
         Request& request = request_;
         offer_shm(request);
-        arm(60.0);
+        arm(options_.start_timeout_s);
         try {
             writer_.write(encode_request(request));
             writer_.flush();
@@ -159,33 +173,73 @@ class RemoteRunner final : public Runner {
         std::optional<Message> first = next();
         while (first && first->header.type == static_cast<std::uint32_t>(stream::RecordType::Provenance))
             first = next();
-        disarm();
         if (!first || first->header.type != static_cast<std::uint32_t>(stream::RecordType::StreamInfo)) {
-            std::string why = inbox_.error.empty() ? "it " + child_.describe_exit() : inbox_.error;
-            if (timed_out_) why = "it did not answer within 60 s";
-            if (!last_error_.empty()) why = last_error_;
-            throw Failure("adapter " + options_.label + " did not start: " + why, kCannotStart);
+            if (!last_error_.empty()) throw Failure(last_error_, refusal_code());
+            throw Failure(not_through("its handshake"), kCannotStart);
         }
+        disarm();
         try {
             hello_ = decode_hello(first->decode<stream::StreamInfo>());
         } catch (const std::exception& e) {
             throw Failure(std::string("adapter ") + options_.label + ": " + e.what(), kCannotStart);
         }
         settle_shm();
-        // Then its estimate sensor (ready), or an error event (it refused the algorithm or parameters).
-        arm(60.0);
+        // Then its estimate sensor (ready), or an error event (it refused the algorithm or parameters, or
+        // the algorithm's set-up failed).
+        arm(options_.start_timeout_s);
         const std::optional<Message> ready = next();
-        disarm();
         if (ready && ready->header.type == static_cast<std::uint32_t>(stream::RecordType::SensorInfo)) {
+            disarm();
             if (hello_.fifo) open_fifo_channel();
             return;
         }
-        if (!last_error_.empty()) throw Failure(last_error_, kUsage);
-        throw Failure("adapter " + options_.label + " did not start: it " + child_.describe_exit(),
-                      kCannotStart);
+        if (!last_error_.empty()) throw Failure(last_error_, refusal_code());
+        throw Failure(not_through("its set-up"), kCannotStart);
     }
 
   private:
+    /// Told by the child's exit watch, on its thread.
+    void exited() {
+        std::lock_guard lock(inbox_.mutex);
+        inbox_.exited = true;
+        inbox_.ready.notify_all();
+    }
+
+    /// Waits (within the watchdog's deadline, if armed) for the adapter to end after its output did, and
+    /// kills it if it does not within the grace.
+    void await_exit() {
+        {
+            std::unique_lock lock(inbox_.mutex);
+            inbox_.ready.wait_for(lock, kDrainGrace, [&] { return inbox_.exited; });
+        }
+        disarm();
+        child_.kill();
+    }
+
+    /// Why the adapter did not get through `phase` of the start: "adapter 'X' exited with status 1 before
+    /// its handshake; its stderr: ...", or that it did not answer within the start timeout.
+    std::string not_through(const std::string& phase) {
+        await_exit();
+        std::string why = "adapter " + options_.label;
+        if (timed_out_) {
+            why += " did not answer within " + seconds(options_.start_timeout_s) +
+                   " s (--start-timeout); killed";
+        } else {
+            why += " " + child_.describe_exit() + " " + (phase == "its handshake" ? "before" : "during") +
+                   " " + phase;
+            if (!inbox_.error.empty()) why += " (its output: " + inbox_.error + ")";
+        }
+        return why + stderr_clause(child_.stderr_tail());
+    }
+
+    /// The exit code for an adapter that refused with an error event: 4 when its algorithm's set-up
+    /// failed (the adapter exits 4), else 2 (an unknown algorithm or parameter).
+    int refusal_code() {
+        await_exit();
+        const int status = child_.wait();
+        return WIFEXITED(status) && WEXITSTATUS(status) == kAlgorithmFailed ? kAlgorithmFailed : kUsage;
+    }
+
     /// Creates the shared-memory file and names it in the request (unless the pipe is asked for).
     void offer_shm(Request& request) {
         const ShmOptions& o = options_.shm;
@@ -230,7 +284,7 @@ class RemoteRunner final : public Runner {
                    info.si_pid == pid;
         };
         try {
-            down_fd_.emplace(open_fifo_for_writing_when_read(fifo_down_, std::chrono::seconds(60), gone));
+            down_fd_.emplace(open_fifo_for_writing_when_read(fifo_down_, start_timeout(), gone));
         } catch (const std::exception& e) {
             throw Failure("adapter " + options_.label + " did not start: " + e.what(), kCannotStart);
         }
@@ -239,7 +293,7 @@ class RemoteRunner final : public Runner {
         send([&] { out_->write(encode_request(request_)); });
         // Its confirmation on the other FIFO (its hello again): only then is it past the switch, so that
         // closing its stdin (at the end, or on giving up) cannot catch it in the middle.
-        const auto deadline = Clock::now() + std::chrono::seconds(60);
+        const auto deadline = Clock::now() + start_timeout();
         for (bool poked = false;;) {
             {
                 std::unique_lock lock(inbox_.mutex);
@@ -256,7 +310,8 @@ class RemoteRunner final : public Runner {
         if (confirmation &&
             confirmation->header.type == static_cast<std::uint32_t>(stream::RecordType::StreamInfo))
             return;
-        const std::string why = gone() ? "it " + child_.describe_exit() : std::string("no answer in 60 s");
+        const std::string why = gone() ? "it " + child_.describe_exit() + stderr_clause(child_.stderr_tail())
+                                       : "no answer in " + seconds(options_.start_timeout_s) + " s";
         throw Failure("adapter " + options_.label + " did not confirm the FIFO channel: " + why,
                       kCannotStart);
     }
@@ -287,7 +342,10 @@ class RemoteRunner final : public Runner {
     /// The next message, or nothing once the adapter's output has ended.
     std::optional<Message> next() {
         std::unique_lock lock(inbox_.mutex);
-        inbox_.ready.wait(lock, [&] { return !inbox_.messages.empty() || inbox_.ended; });
+        inbox_.ready.wait(lock, [&] { return !inbox_.messages.empty() || inbox_.ended || inbox_.exited; });
+        if (inbox_.messages.empty() && !inbox_.ended) // it has ended: what it wrote before still drains
+            inbox_.ready.wait_for(lock, kDrainGrace,
+                                  [&] { return !inbox_.messages.empty() || inbox_.ended; });
         if (inbox_.messages.empty()) return std::nullopt;
         Message m = std::move(inbox_.messages.front());
         inbox_.messages.pop_front();
@@ -313,7 +371,7 @@ class RemoteRunner final : public Runner {
             else if (!inbox_.error.empty())
                 why += " (its output: " + inbox_.error + ")";
         }
-        throw AlgorithmFailure(kind, why + " " + when);
+        throw AlgorithmFailure(kind, why + " " + when + stderr_clause(child_.stderr_tail()));
     }
 
     /// Hands every record of `fd`'s stream to the inbox; returns its stream info.
@@ -345,6 +403,9 @@ class RemoteRunner final : public Runner {
                 read_stream(up.fd);
             }
             complete = true;
+        } catch (const stream::StreamError& e) {
+            // Nothing at all (it ended before writing) is said by its exit, not as an unreadable stream.
+            if (e.offset() != 0 || std::string_view(e.what()).rfind("empty input", 0) != 0) error = e.what();
         } catch (const std::exception& e) {
             error = e.what();
         }
@@ -355,12 +416,18 @@ class RemoteRunner final : public Runner {
         inbox_.ready.notify_one();
     }
 
-    void arm(double seconds = -1) {
-        if (seconds < 0) seconds = options_.frame_timeout_s;
-        if (seconds <= 0) return;
+    /// For the waits of the FIFO switch (0: a day, as good as forever).
+    std::chrono::milliseconds start_timeout() const {
+        const double s = options_.start_timeout_s > 0 ? options_.start_timeout_s : 86400.0;
+        return std::chrono::milliseconds(static_cast<std::int64_t>(s * 1000));
+    }
+
+    void arm(double timeout_s = -1) {
+        if (timeout_s < 0) timeout_s = options_.frame_timeout_s;
+        if (timeout_s <= 0) return;
         std::lock_guard lock(watch_mutex_);
         deadline_ = Clock::now() +
-                    std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+                    std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
         watch_cv_.notify_all();
     }
     void disarm() {
@@ -384,6 +451,7 @@ class RemoteRunner final : public Runner {
     }
 
     RemoteOptions options_;
+    Inbox inbox_;                 // before the child: its exit watch tells it until the child is gone
     std::optional<ShmRing> ring_; // before the child: unmapped after the adapter is gone
     ChildProcess child_;
     stream::Writer writer_;                 // the adapter's stdin
@@ -393,7 +461,6 @@ class RemoteRunner final : public Runner {
     std::string fifo_down_, fifo_up_; // our paths of the FIFOs, when offered
     Request request_;
     Hello hello_;
-    Inbox inbox_;
     std::thread reader_, watchdog_;
     std::mutex watch_mutex_;
     std::condition_variable watch_cv_;

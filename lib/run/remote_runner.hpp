@@ -30,13 +30,17 @@ struct RemoteOptions {
     std::vector<std::string> command;          // argv of the adapter (e.g. docker exec -i NAME slam-adapter)
     std::string algorithm;                     // asked of the adapter; empty: the adapter's own
     std::map<std::string, std::string> params; // passed through; the adapter checks them
-    double frame_timeout_s = 0;                // 0: wait forever (the handshake waits at most 60 s)
+    double frame_timeout_s = 0;                // 0: wait forever
+    double start_timeout_s = 60;               // the handshake and the algorithm's set-up; 0: forever
     std::string label;                         // how messages name the adapter
     ShmOptions shm;
 };
 
-/// Starts the adapter and completes the handshake. Throws Failure(kCannotStart) with a clear
-/// message when the program cannot run, is not an adapter, or speaks another protocol version.
+/// Starts the adapter and completes the handshake. Throws Failure(kCannotStart) with a clear message
+/// when the program cannot run, ends or does not answer within the start timeout before it is ready (its
+/// exit status or signal and the last lines of its stderr), is not an adapter, or speaks another protocol
+/// version; Failure(kUsage) when it refuses the algorithm or a parameter, Failure(kAlgorithmFailed) when
+/// the algorithm's set-up fails in it.
 std::unique_ptr<Runner> make_remote_runner(const RemoteOptions& options);
 
 } // namespace slamfuse::run

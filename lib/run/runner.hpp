@@ -44,7 +44,8 @@ class Runner {
 /// Makes a fresh instance (again after a failure, with --restart-on-failure).
 using RunnerFactory = std::function<std::unique_ptr<Runner>()>;
 
-/// A built-in algorithm in this process; failures are exceptions thrown by the algorithm.
+/// A built-in algorithm in this process; failures are exceptions thrown by the algorithm (AlgorithmFailure,
+/// also when making it throws).
 std::unique_ptr<Runner> make_local_runner(const algorithm::AlgorithmInfo& info,
                                           const algorithm::ParamValues& params);
 

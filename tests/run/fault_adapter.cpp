@@ -1,7 +1,8 @@
 // fault-adapter: a test adapter whose algorithm echoes ground truth like gt, then fails on purpose at
-// frame `at` in the way `mode` says (segv, exit, hang, throw); it also takes camera images (so that they
-// travel through shared memory). `fault-adapter digest` serves instead an algorithm whose pose for each
-// image is its payload's FNV-1a hash (t = low 32 bits, high 32 bits, size): what the adapter was handed.
+// frame `at` in the way `mode` says (segv, exit, hang, throw), or in its set-up, before it is ready
+// (setup-throw, setup-hang: as a missing model file or a slow one would); it also takes camera images (so
+// that they travel through shared memory). `fault-adapter digest` serves instead an algorithm whose pose for
+// each image is its payload's FNV-1a hash (t = low 32 bits, high 32 bits, size): what the adapter was handed.
 // `--speak-version N` answers the handshake with another protocol version; `--not-a-stream` answers with
 // text.
 #include "algorithm/registry.hpp"
@@ -56,12 +57,23 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<FaultConfig>(
     {{stream::SensorKind::GroundTruth, true, "ground truth"},
      {stream::SensorKind::Camera, false, "images, unused"}},
     algorithm::ParamTable<FaultConfig>()
-        .choice<std::string>(
-            "mode", &FaultConfig::mode,
-            {{"none", "none"}, {"segv", "segv"}, {"exit", "exit"}, {"hang", "hang"}, {"throw", "throw"}},
-            "segv, exit, hang or throw")
+        .choice<std::string>("mode", &FaultConfig::mode,
+                             {{"none", "none"},
+                              {"segv", "segv"},
+                              {"exit", "exit"},
+                              {"hang", "hang"},
+                              {"throw", "throw"},
+                              {"setup-throw", "setup-throw"},
+                              {"setup-hang", "setup-hang"}},
+                             "segv, exit, hang, throw, setup-throw or setup-hang")
         .integer("at", &FaultConfig::at, algorithm::at_least(0), "frame to fail at"),
-    [](const FaultConfig& c) { return std::make_unique<Fault>(c.mode, c.at); }));
+    [](const FaultConfig& c) {
+        if (c.mode == "setup-throw") throw std::runtime_error("cannot open its vocabulary ORBvoc.txt");
+        if (c.mode == "setup-hang")
+            for (;;)
+                pause();
+        return std::make_unique<Fault>(c.mode, c.at);
+    }));
 
 class Digest final : public algorithm::Algorithm {
   public:

@@ -132,10 +132,20 @@ TEST_CASE("failures: programs that are no adapter, or speak another version, or 
 TEST_CASE("failures: docker that is missing or whose daemon is not running") {
     Result r = run_fault("gt --container box", 2);
     (void)r;
-    r.run = test::sh("SLAMFUSE_DOCKER=/nonexistent/docker " + test::bin("slam-run") +
-                     " gt --container box < /dev/null");
+    // The run did not start, and the output is still a complete stream (the input and why).
+    const std::string in = test::sample_file(2), out = test::temp_dir() + "/out.slf";
+    const std::string io = " < '" + in + "' > '" + out + "'";
+    r.run =
+        test::sh("SLAMFUSE_DOCKER=/nonexistent/docker " + test::bin("slam-run") + " gt --container box" + io);
     CHECK(r.run.exit_code == 5);
-    CHECK(r.run.err.find("cannot run the docker client '/nonexistent/docker'") != std::string::npos);
+    CHECK(r.run.err.find(
+              "slam-run: error: did not start: cannot run the docker client '/nonexistent/docker'") == 0);
+    r.out = test::read_output(out);
+    CHECK(r.out.complete);
+    CHECK(r.out.of(RecordType::GroundTruthPose).size() == 2);
+    REQUIRE(r.out.of(RecordType::Event).size() == 1);
+    CHECK(r.out.of(RecordType::Event)[0]->as<stream::Event>().message.find(
+              "did not start: cannot run the docker client") == 0);
     // A docker client that cannot reach a daemon: a fake one that answers the way the real one does.
     const std::string fake = test::temp_dir() + "/docker";
     const std::string text =
@@ -145,12 +155,13 @@ TEST_CASE("failures: docker that is missing or whose daemon is not running") {
                             reinterpret_cast<const std::byte*>(text.data()) + text.size()});
     for (const char* target : {"--container box", "--image img"}) {
         r.run = test::sh("chmod +x " + fake + " && SLAMFUSE_DOCKER=" + fake + " DOCKER_HOST=unix:///x.sock " +
-                         test::bin("slam-run") + " gt " + std::string(target) + " < /dev/null");
+                         test::bin("slam-run") + " gt " + std::string(target) + io);
         CHECK(r.run.exit_code == 5);
         CHECK(r.run.err ==
-              "slam-run: error: the docker daemon is not running or not reachable at "
+              "slam-run: error: did not start: the docker daemon is not running or not reachable at "
               "DOCKER_HOST=unix:///x.sock: Cannot connect to the Docker daemon at unix:///x.sock. Is "
-              "the docker daemon running?\n");
+              "the docker daemon running?; the output stream is complete\n");
+        CHECK(test::read_output(out).complete);
     }
 }
 

@@ -267,12 +267,15 @@ TEST_CASE("shm: a folder the adapter cannot see falls back to pipes, or fails cl
     r = test::sh(
         slam_run("--transport shm --shm-dir " + shm + ":/no/such/folder" + exec, in, dir + "/b.slf"));
     CHECK(r.exit_code == 5);
-    CHECK(r.err.find("slam-run: error: adapter '") == 0);
+    CHECK(r.err.find("slam-run: error: did not start: adapter '") == 0);
     CHECK(r.err.find("cannot use shared memory: cannot open /no/such/folder/") != std::string::npos);
     CHECK(files_in(shm) == 0);
     r = test::sh(slam_run("--transport shm --shm-dir /no/such/folder" + exec, in, dir + "/c.slf"));
     CHECK(r.exit_code == 5);
-    CHECK(r.err.find("slam-run: error: cannot use shared memory: cannot create /no/such/folder/") == 0);
+    CHECK(r.err.find(
+              "slam-run: error: did not start: cannot use shared memory: cannot create /no/such/folder/") ==
+          0);
+    CHECK(test::read_output(dir + "/c.slf").complete);
     r = test::sh(slam_run("--shm-dir relative/dir" + exec, in, dir + "/d.slf"));
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("--shm-dir: expected HOST_DIR[:ADAPTER_DIR], absolute paths") != std::string::npos);

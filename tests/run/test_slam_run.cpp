@@ -137,7 +137,8 @@ TEST_CASE("slam-run: usage errors are one clear line with exit 2") {
     // Through an adapter the adapter refuses, and slam-run says why.
     r = test::sh(run_cmd("gt --param nope=1 --exec " + test::bin("slam-adapter"), in, out));
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find("slam-run: error: algorithm 'gt' has no parameter 'nope'") != std::string::npos);
+    CHECK(r.err.find("slam-run: error: did not start: algorithm 'gt' has no parameter 'nope'") !=
+          std::string::npos);
     r = test::sh(test::bin("slam-run") + " --list");
     CHECK(r.exit_code == 0);
     CHECK(r.out.find("gt: echoes") != std::string::npos);

@@ -26,6 +26,7 @@ struct Options {
     std::vector<std::string> mounts;
     std::string transport = "auto", shm_dir;
     double frame_timeout = 0;
+    double start_timeout = 60;
     run::DriveConfig drive;
 };
 
@@ -103,19 +104,24 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
             if (!remote.shm.host_dir.empty())
                 mounts.push_back(remote.shm.host_dir + ":" + remote.shm.adapter_dir);
         }
-        if (!o.container.empty()) {
-            run::check_container(o.container);
-            remote.command = run::exec_command(o.container, remote.command);
-            remote.label += " in container '" + o.container + "'";
-        } else if (!o.image.empty()) {
-            container.emplace(o.image, mounts);
-            remote.command = run::exec_command(container->name(), remote.command);
-            remote.label += " in a container of image '" + o.image + "'";
-        }
         remote.algorithm = o.algorithm;
         remote.params = given;
         remote.frame_timeout_s = o.frame_timeout;
-        make = [remote] { return run::make_remote_runner(remote); };
+        remote.start_timeout_s = o.start_timeout;
+        try {
+            if (!o.container.empty()) {
+                run::check_container(o.container);
+                remote.command = run::exec_command(o.container, remote.command);
+                remote.label += " in container '" + o.container + "'";
+            } else if (!o.image.empty()) {
+                container.emplace(o.image, mounts);
+                remote.command = run::exec_command(container->name(), remote.command);
+                remote.label += " in a container of image '" + o.image + "'";
+            }
+            make = [remote] { return run::make_remote_runner(remote); };
+        } catch (const Failure& e) { // docker or the container cannot be used: the run did not start
+            make = [failure = e]() -> std::unique_ptr<run::Runner> { throw failure; };
+        }
     }
 
     stream::Reader reader(cli::open_input(io.input, io.force));
@@ -123,6 +129,8 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     stream::Writer writer(cli::open_output(io.output, io.force), {.background = true});
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
+    if (!summary.start_failure.empty())
+        throw Failure(summary.start_failure + "; the output stream is complete", summary.start_code);
     if (summary.failures > 0)
         throw Failure("the algorithm failed " + std::to_string(summary.failures) + " time(s) (" +
                           std::to_string(summary.restarts) + " restart(s)); first: " + summary.first_failure +
@@ -164,6 +172,11 @@ int main(int argc, char** argv) {
         app.add_option("--frame-timeout", o.frame_timeout,
                        "seconds an external algorithm may take on one frame")
             ->check(CLI::NonNegativeNumber);
+        app.add_option("--start-timeout", o.start_timeout,
+                       "seconds an external adapter may take to answer its handshake and set up its "
+                       "algorithm (0: no limit)")
+            ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
         app.add_flag("--restart-on-failure", o.drive.restart_on_failure,
                      "after a crash or timeout, start the algorithm again at the next frame");
         app.add_option("--from-frame", o.drive.from_frame, "give the algorithm frames from this id on");
