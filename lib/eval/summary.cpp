@@ -44,6 +44,9 @@ bool is_failure_event(const std::string& kind) {
 
 FailureResult detect_failure(const std::vector<FrameRow>& rows, const std::vector<geometry::Pose3>& est,
                              const std::vector<EventSeen>& events, const FailureCriteria& c) {
+    // An algorithm that did not start (slam-run's event) failed whatever the criteria, at no frame.
+    for (const EventSeen& e : events)
+        if (e.message.rfind("did not start", 0) == 0) return {true, e.message, std::nullopt};
     // Each criterion gives its first failing frame; the earliest wins (ties: the order checked here).
     FailureResult best;
     const auto consider = [&](std::uint64_t frame, const std::string& reason) {

@@ -80,7 +80,9 @@ TimingSummary timing_summary(const std::vector<double>& compute_ms);
 
 /// Checks the criteria in frame order; the first frame that meets any is the failure. `est` (the
 /// estimates in frame order, as estimated) is for --fail-stuck: a pose is unchanged when it moved less
-/// than 1e-6 m and turned less than 1e-6 rad; the failing frame is the first of the stuck run.
+/// than 1e-6 m and turned less than 1e-6 rad; the failing frame is the first of the stuck run. An event
+/// whose message begins "did not start" (slam-run's, when the algorithm never ran) is the failure, with
+/// that message as the reason and no frame, whatever the criteria.
 FailureResult detect_failure(const std::vector<FrameRow>& rows, const std::vector<geometry::Pose3>& est,
                              const std::vector<EventSeen>& events, const FailureCriteria& criteria);
 

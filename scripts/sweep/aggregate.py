@@ -46,6 +46,17 @@ def last_error(path):
     return (errors or lines or [""])[-1]
 
 
+def did_not_start(ev, cell_dir):
+    """slam-run's reason when the algorithm never ran ("did not start: ..."): slam-eval's failure, else
+    slam-run's error line; None when it did start."""
+    reason = ((ev or {}).get("failure") or {}).get("reason") or ""
+    if reason.startswith("did not start"):
+        return reason
+    line = last_error(os.path.join(cell_dir, "run.err"))
+    at = line.find(": error: did not start")
+    return line[at + len(": error: "):].replace("; the output stream is complete", "") if at >= 0 else None
+
+
 def fmt(v):
     if v is None or (isinstance(v, float) and not math.isfinite(v)):
         return ""
@@ -95,6 +106,9 @@ def cell_row(spec, cell, cell_dir):
         if failure.get("failed"):
             why.append(failure.get("reason") or "failure criterion met")
             row["failure_frame"] = fmt(failure.get("first_frame"))
+    start = did_not_start(ev, cell_dir)
+    if start:  # the one cause: the exit codes and the missing metrics all follow from it
+        why = [start]
     row.update(status="failed" if why else "ok", failed=1 if why else 0, why="; ".join(why))
     return row
 

@@ -260,3 +260,13 @@ TEST_CASE("timing summary and failure detection") {
     CHECK(*detect_failure(rows, est, {{11, 0, "tracking-lost", ""}}, c).first_frame ==
           11); // the earliest wins
 }
+
+TEST_CASE("failure detection: an algorithm that did not start fails with slam-run's reason, at no frame") {
+    const std::string why = "did not start: adapter 'false' exited with status 1 before its handshake";
+    FailureCriteria c;
+    c.events = false; // whatever the criteria
+    const FailureResult f = detect_failure({}, {}, {{3, 0, "error", why}}, c);
+    CHECK(f.failed);
+    CHECK(f.reason == why);
+    CHECK_FALSE(f.first_frame.has_value());
+}

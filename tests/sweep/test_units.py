@@ -116,6 +116,30 @@ class Aggregation(unittest.TestCase):
             self.assertEqual((breaks["below"]["partial_from"], breaks["below"]["total_from"]), ("-1", "-2"))
             self.assertEqual((breaks["above"]["partial_from"], breaks["above"]["total_from"]), ("2", ""))
 
+    def test_a_cell_whose_algorithm_did_not_start_names_why(self):
+        # slam-run exit 5 and slam-eval's failure event, as they are for an adapter that exits at start-up.
+        spec = {"name": "t", "datasets": {"d": {"convert": "true"}}, "algorithms": ["a"],
+                "perturbation": {"kind": "brightness", "param": "delta", "kinds": ["camera"], "identity": 0},
+                "values": [0], "repeats": 2}
+        reason = "did not start: adapter 'orb' exited with status 127 before its handshake; its stderr: " \
+                 "orb: error while loading shared libraries: libpangolin.so"
+        with tempfile.TemporaryDirectory() as out:
+            write(os.path.join(out, "s.json"), json.dumps(spec))
+            subprocess.run([sys.executable, os.path.join(SCRIPTS, "expand.py"), os.path.join(out, "s.json"), out], check=True)
+            for c in sweeplib.cells(sweeplib.load(os.path.join(out, "s.json"))):
+                d = os.path.join(out, "cells", c["id"])
+                write(os.path.join(d, "done"), "fuzz_rc=0\nrun_rc=5\neval_rc=0\nwall_s=0.1\nhost=h\nslurm_job=\n")
+                write(os.path.join(d, "run.err"), "orb: error while loading shared libraries: libpangolin.so\n"
+                      "slam-run: error: %s; the output stream is complete\n" % reason)
+                ev = {"warnings": ["the stream has no estimated poses: no trajectory metrics"],
+                      "failure": {"failed": True, "reason": reason, "first_frame": None}}
+                if c["repeat"] == 2:  # an eval that had nothing to say: the reason comes from slam-run's error
+                    ev = {"warnings": ev["warnings"], "failure": {"failed": False, "reason": "", "first_frame": None}}
+                write(os.path.join(d, "eval.json"), json.dumps(ev))
+            subprocess.run([sys.executable, os.path.join(SCRIPTS, "aggregate.py"), out], check=True, capture_output=True)
+            rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
+            self.assertEqual([(r["status"], r["why"], r["run_rc"]) for r in rows], [("failed", reason, "5")] * 2)
+
 
 if __name__ == "__main__":
     unittest.main()
