@@ -5,6 +5,8 @@
 # The same recipe serves any adapter binary: pass it as ADAPTER (see README, "slam-run"); EXTRA programs go
 # beside it in /usr/local/bin under their own names (the tests add fault-adapter).
 # Usage: scripts/docker/build-image.sh ADAPTER TAG [EXTRA...]   (DOCKER_HOST selects the daemon)
+# LEAVE_OUT=NAME leaves out the libraries whose file name begins with NAME: an image whose program cannot
+# load, for the tests of what slam-run says then.
 set -euo pipefail
 adapter="$1" tag="$2"
 shift 2
@@ -15,6 +17,7 @@ cp "$adapter" "$root/usr/local/bin/slam-adapter"
 for extra in "$@"; do cp "$extra" "$root/usr/local/bin/"; done
 # Every library ldd resolves (a path after "=>", or the loader given by its absolute path).
 for program in "$adapter" "$@"; do ldd "$program"; done | sort -u | awk '/=> \// {print $3} /^\t\// {print $1}' | while read -r lib; do
+  [ -n "${LEAVE_OUT:-}" ] && [[ $(basename "$lib") == "$LEAVE_OUT"* ]] && continue
   mkdir -p "$root$(dirname "$lib")"
   cp -L "$lib" "$root$lib"
 done

@@ -5,14 +5,16 @@
 # in-process run; that payloads go through shared memory there (a folder bind-mounted into the container)
 # with the same answers as through pipes; that a --frame-timeout also ends the hung process inside a
 # --container; then the clear errors for a missing container and a missing image, and that a container
-# made by --image is removed (with its shared folder) also after a failure.
+# made by --image is removed (with its shared folder) also after a failure; and that an adapter that cannot
+# start inside (a program missing a library, or missing) fails at once with docker's or the loader's words
+# and a complete output stream.
 # Usage: scripts/docker/test.sh [BUILD_DIR]   (needs root for dockerd)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=$(cd "${1:-build}" && pwd)
 bin="$build/bin"
 here=scripts/docker
-for tool in slam-run slam-adapter stream-fixture fault-adapter; do
+for tool in slam-run slam-adapter slam-convert slam-eval stream-fixture fault-adapter; do
   [ -x "$bin/$tool" ] || { echo "test-docker: $bin/$tool is not built" >&2; exit 1; }
 done
 if ! command -v dockerd > /dev/null; then
@@ -32,6 +34,9 @@ DOCKER_HOST=$("$here/dockerd-start.sh" "$dir/d")
 export DOCKER_HOST
 image=slamfuse-adapter:test
 "$here/build-image.sh" "$bin/slam-adapter" "$image" "$bin/fault-adapter" > /dev/null
+# slam-eval beside it, without a library it needs (and slam-adapter does not): it cannot load.
+broken=slamfuse-adapter:broken
+LEAVE_OUT=librosbag_storage "$here/build-image.sh" "$bin/slam-adapter" "$broken" "$bin/slam-eval" > /dev/null
 
 fails=0
 check() { # check NAME COMMAND...: runs it, counts a failure
@@ -84,10 +89,30 @@ check "a hung algorithm in --container: --frame-timeout ends it, exit 4" \
   expect_error 4 "no answer within 2" "$bin/slam-run" --container $box --exec "fault-adapter" --param mode=hang --param at=3 --frame-timeout 2
 check "  and the process inside the container is gone too" not_running_inside fault-adapter
 check "a missing container: one clear error, exit 5" \
-  expect_error 5 "slam-run: error: no container named 'no-such-box'" "$bin/slam-run" gt --container no-such-box
+  expect_error 5 "slam-run: error: did not start: no container named 'no-such-box'" "$bin/slam-run" gt --container no-such-box
 check "a missing image: one clear error, exit 5" \
-  expect_error 5 "slam-run: error: no image 'no-such-image:1' in the local docker" "$bin/slam-run" gt --image no-such-image:1
+  expect_error 5 "slam-run: error: did not start: no image 'no-such-image:1' in the local docker" "$bin/slam-run" gt --image no-such-image:1
 check "a refusal inside an --image container: exit 2" \
   expect_error 2 "this adapter serves 'null', not 'gt'" "$bin/slam-run" gt --image $image --exec "slam-adapter null"
 check "  its container is removed after the failure" no_leftover
+complete_with() { # the output is complete, holds the input's 20 ground-truth poses, and slam-eval's failure names $1
+  "$bin/slam-convert" info --json -i "$dir/out.slf" | python3 -c '
+import json, sys
+counts = json.load(sys.stdin)["counts"]
+sys.exit(0 if sum(c["records"] for c in counts if c["type"] == "ground-truth-pose") == 20 else 1)' &&
+    "$bin/slam-eval" --json -i "$dir/out.slf" 2> /dev/null | python3 -c '
+import json, sys
+reason = json.load(sys.stdin)["failure"]["reason"]
+sys.exit(0 if reason.startswith("did not start: ") and sys.argv[1] in reason else 1)' "$1"
+}
+check "an adapter missing a library in --image: exit 5 at once, the loader's words" \
+  expect_error 5 "did not start: adapter 'slam-eval' in a container of image '$broken' exited with status 127 before its handshake; its stderr: slam-eval: error while loading shared libraries: librosbag_storage" \
+  timeout 30 "$bin/slam-run" gt --image $broken --exec slam-eval -o "$dir/out.slf"
+check "  a complete output stream with the input and the event" complete_with "error while loading shared libraries"
+check "  its container is removed" no_leftover
+# (docker exec writes its "executable file not found" on stdout, where a stream was expected)
+check "a missing adapter program in --container: exit 5 at once, docker exec's status" \
+  expect_error 5 "did not start: adapter 'no-such-adapter' in container '$box' exited with status 126 before its handshake (its output: bad magic" \
+  timeout 30 "$bin/slam-run" gt --container $box --exec no-such-adapter -o "$dir/out.slf"
+check "  a complete output stream with the input and the event" complete_with "no-such-adapter"
 [ "$fails" = 0 ] && echo "test-docker: all passed" || { echo "test-docker: $fails failed"; exit 1; }
