@@ -1,3 +1,4 @@
+#include "errors/errors.hpp"
 #include "run/clock.hpp"
 #include "run/runner.hpp"
 
@@ -10,7 +11,13 @@ namespace {
 class LocalRunner final : public Runner {
   public:
     LocalRunner(const algorithm::AlgorithmInfo& info, const algorithm::ParamValues& params) : info_(info) {
-        guard([&] { algorithm_ = info.make(params); }); // its set-up: loading a model, a vocabulary
+        try { // its set-up: loading a model, a vocabulary; a configuration it refuses stays a UsageError
+            algorithm_ = info.make(params);
+        } catch (const UsageError&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw AlgorithmFailure(stream::EventKind::Error, info_.name + ": " + e.what());
+        }
     }
     const std::string& name() const override { return info_.name; }
     bool consumes(stream::SensorKind kind) const override { return algorithm::consumes(info_, kind); }

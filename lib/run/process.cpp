@@ -94,11 +94,9 @@ ChildProcess::~ChildProcess() {
 }
 
 void ChildProcess::end() {
+    kill(); // before its stdin closes: an end of input it saw first would have it say so on stderr
     close_stdin();
-    if (!reaped_) {
-        kill();
-        wait();
-    }
+    if (!reaped_) wait();
     watch_.reset();
 }
 
