@@ -13,7 +13,8 @@ namespace slamfuse::run {
 class StderrTail {
   public:
     /// Drains `fd` (the read end of the child's stderr pipe; taken over and closed) on a thread, writing
-    /// every byte on to `sink_fd` (unless -1); keeps the last `max_lines` lines, at most `max_bytes` bytes of them.
+    /// every byte on to `sink_fd` (unless -1); keeps the last `max_lines` lines, at most `max_bytes` bytes of
+    /// them.
     explicit StderrTail(int fd, int sink_fd = 2, std::size_t max_lines = 20, std::size_t max_bytes = 4096);
     ~StderrTail(); // stops draining, even if the pipe is still open
     StderrTail(const StderrTail&) = delete;
