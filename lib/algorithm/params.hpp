@@ -61,9 +61,19 @@ long long parse_integer(const std::string& name, const std::string& text);
 double parse_number(const std::string& name, const std::string& text);
 bool parse_flag(const std::string& name, const std::string& text); // true/false/1/0/yes/no
 
-/// A field inside a member of the config: field(&Config::odometry, &OdometryConfig::max_range).
-template <class Outer, class Inner, class T> auto field(Inner Outer::*member, T Inner::*inner) {
-    return [member, inner](Outer& config) -> T& { return config.*member.*inner; };
+/// A field reached through members: field(&Config::odometry, &OdometryConfig::features,
+/// &FeatureConfig::edges) is config.odometry.features.edges.
+template <class Object, class Member, class... Members>
+auto& member_of(Object& object, Member member, Members... rest) {
+    if constexpr (sizeof...(Members) == 0)
+        return object.*member;
+    else
+        return member_of(object.*member, rest...);
+}
+template <class... Members> auto field(Members... members) {
+    return [members...](auto& config) -> auto& {
+        return member_of(config, members...);
+    };
 }
 
 /// The table for one config struct. Each row binds a name to a field of `Config` (a member pointer, or a

@@ -7,13 +7,13 @@
 
 namespace slamfuse::algorithms::kiss {
 
+using geometry::se3_exp;
+using geometry::se3_log;
 using lidar::deskewed;
 using lidar::gather;
 using lidar::mid_time;
 using lidar::range_filter;
 using lidar::Scan;
-using geometry::se3_exp;
-using geometry::se3_log;
 using lidar::Tracked;
 using lidar::transformed;
 using lidar::voxel_downsample_indices;

@@ -9,11 +9,11 @@
 
 namespace slamfuse::algorithms::kiss {
 
-using lidar::NormalEquations;
 using geometry::se3_exp;
 using geometry::skew;
-using lidar::transformed;
 using geometry::Vector6d;
+using lidar::NormalEquations;
+using lidar::transformed;
 using lidar::VoxelMap;
 namespace {
 

@@ -7,15 +7,15 @@
 
 namespace slamfuse::algorithms::loam {
 
+using geometry::se3_exp;
+using geometry::se3_log;
+using geometry::Vector6d;
 using lidar::deskewed;
 using lidar::mid_time;
 using lidar::range_filter;
 using lidar::Scan;
-using geometry::se3_exp;
-using geometry::se3_log;
 using lidar::Tracked;
 using lidar::transformed;
-using geometry::Vector6d;
 using lidar::voxel_downsample;
 
 LoamOdometry::LoamOdometry(LoamConfig config)

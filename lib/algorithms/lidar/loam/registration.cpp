@@ -10,9 +10,9 @@
 
 namespace slamfuse::algorithms::loam {
 
-using lidar::NormalEquations;
 using geometry::se3_exp;
 using geometry::Vector6d;
+using lidar::NormalEquations;
 namespace {
 
 struct Linearised {

@@ -3,12 +3,12 @@
 // kiss), predicted with a constant velocity and registered by PCL either to a voxel-filtered local map of
 // the scans so far (target=map, the default) or to the previous scan alone (target=frame).
 // PCL headers stay in this file.
+#include "algorithm/registry.hpp"
 #include "algorithms/lidar/frame.hpp"
 #include "algorithms/lidar/motion_model.hpp"
+#include "algorithms/lidar/params.hpp"
 #include "algorithms/lidar/preprocess.hpp"
 #include "algorithms/lidar/voxel_map.hpp"
-#include "errors/errors.hpp"
-#include "algorithm/registry.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -112,33 +112,17 @@ class PclOdometry final : public lidar::Odometry {
     lidar::MotionModel motion_;
 };
 
-/// The baseline's config and the front end's vertical correction (empty: by the sensor).
-struct BaselineParams {
-    BaselineConfig odometry;
-    std::optional<double> vertical_correction;
-};
-
+using BaselineParams = lidar::LidarParams<BaselineConfig>;
 using algorithm::field;
 
 algorithm::AlgorithmInfo describe_baseline(const std::string& method, const std::string& summary) {
     return algorithm::describe<BaselineParams>(
         method, summary, {{stream::SensorKind::Lidar, true, "one LiDAR"}},
-        algorithm::ParamTable<BaselineParams>()
+        lidar::lidar_table<BaselineConfig>(method,
+                                           "metres; also sets the subsampling voxel (max_range / 100)")
             .choice("target", field(&BaselineParams::odometry, &BaselineConfig::to_map),
                     std::vector<std::pair<std::string, bool>>{{"map", true}, {"frame", false}},
-                    "map: register to a voxel-filtered local map; frame: to the previous scan")
-            .number("max_range", field(&BaselineParams::odometry, &BaselineConfig::max_range),
-                    algorithm::above(1), "metres; also sets the subsampling voxel (max_range / 100)")
-            .number("min_range", field(&BaselineParams::odometry, &BaselineConfig::min_range),
-                    algorithm::at_least(0),
-                    "metres; closer points are dropped (also the sensor's own min_range)")
-            .number_or_auto(
-                "vertical_correction", &BaselineParams::vertical_correction, algorithm::between(-5, 5),
-                "degrees added to each point's elevation; auto = 0.205 for KITTI's HDL-64E, else 0")
-            .check([method](const BaselineParams& p) {
-                if (p.odometry.min_range >= p.odometry.max_range)
-                    throw UsageError(method + ": need min_range < max_range");
-            }),
+                    "map: register to a voxel-filtered local map; frame: to the previous scan"),
         [method](const BaselineParams& p) {
             BaselineConfig config = p.odometry;
             config.method = method;
