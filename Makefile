@@ -12,34 +12,61 @@ ifeq ($(CI),true)
 CMAKE_ARGS += -DSLAMFUSE_WERROR=ON
 endif
 
-# Debian 12 packages the project needs: one list per concern in scripts/packages/*.txt ('#' comments).
-DEB_PACKAGES := $(shell sed -e 's/\#.*//' scripts/packages/*.txt | sort -u)
+# Debian 12 packages by purpose: scripts/packages/PURPOSE.txt ('#' comments), installed by scripts/deps.sh
+# (only those missing). Each entry point installs just what it needs; `make deps` installs them all.
+DEPS_DEMO := build demo
+DEPS_TEST := $(DEPS_DEMO) tests browser slurm
+DEPS_ALL  := $(DEPS_TEST) docker fuzz
+# The tools `make demo` runs (it builds only these).
+DEMO_TOOLS := slam-convert slam-fuzz slam-run slam-eval slam-diagnose
 
-.PHONY: all build deps test test-docker demo sanitize fuzz bench format clean
+# One progress line per step: minutes:seconds since this make began, so a newcomer sees where time goes.
+export SLAMFUSE_T0 ?= $(shell date +%s)
+STEP = @t=$$(( $$(date +%s) - $(SLAMFUSE_T0) )); printf '==> [%02d:%02d] %s\n' $$((t / 60)) $$((t % 60))
 
-all: build
-
-# Installs only what is missing; apt-get update runs once, and only when something is missing.
+.PHONY: deps deps-build deps-demo deps-test deps-docker deps-fuzz configure build-demo-tools
 deps:
-	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  echo "installing:" $$missing; \
-	  if [ "$$(id -u)" != 0 ]; then echo "make deps: run as root (or with sudo) to install packages" >&2; exit 1; fi; \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
-	else echo "all packages present"; fi
+	$(STEP) "packages: $(DEPS_ALL)"
+	@scripts/deps.sh $(DEPS_ALL)
+deps-build:
+	$(STEP) "packages: build"
+	@scripts/deps.sh build
+deps-demo:
+	$(STEP) "packages: $(DEPS_DEMO)"
+	@scripts/deps.sh $(DEPS_DEMO)
+deps-test:
+	$(STEP) "packages: $(DEPS_TEST)"
+	@scripts/deps.sh $(DEPS_TEST)
+deps-docker:
+	$(STEP) "packages: docker"
+	@scripts/deps.sh docker
+deps-fuzz:
+	$(STEP) "packages: fuzz"
+	@scripts/deps.sh fuzz
 
 $(BUILD)/CMakeCache.txt:
+	$(STEP) "configure $(BUILD)/"
 	cmake -S . -B $(BUILD) $(CMAKE_ARGS)
 
-build: deps $(BUILD)/CMakeCache.txt
+configure: deps-build $(BUILD)/CMakeCache.txt
+
+build: configure
+	$(STEP) "build everything (tools, libraries, tests) with $(JOBS) jobs"
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+build-demo-tools: configure
+	$(STEP) "build the demo's tools: $(DEMO_TOOLS)"
+	cmake --build $(BUILD) -j $(JOBS) --target $(DEMO_TOOLS)
+
+test: deps-test build
+	$(STEP) "run the tests (ctest -j $(JOBS))"
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+	$(STEP) "tests done"
 
 # Runs through a real Docker engine: a private dockerd, an image built with no registry, slam-run
 # --image and --container against the in-process run (scripts/docker/test.sh).
-test-docker: build
+test-docker: deps-docker build
+	$(STEP) "real-container tests (scripts/docker/test.sh)"
 	scripts/docker/test.sh $(BUILD)
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer (optimised, -O2 -g:
@@ -50,7 +77,8 @@ sanitize:
 
 # libFuzzer on the stream reader for FUZZ_SECONDS (corpus kept in build-fuzz/corpus).
 FUZZ_SECONDS ?= 60
-fuzz: build
+fuzz: deps-fuzz build
+	$(STEP) "libFuzzer targets, $(FUZZ_SECONDS) s"
 	cmake -S . -B build-fuzz -DSLAMFUSE_FUZZ=ON -DSLAMFUSE_ONLY=stream -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
 	cmake --build build-fuzz -j $(JOBS) --target fuzz_reader
 	scripts/run-fuzz.sh build-fuzz $(FUZZ_SECONDS)
@@ -63,8 +91,10 @@ bench: $(BENCHES)
 $(BENCHES): bench-%: build
 	scripts/bench-$*.sh $(BUILD)
 
-demo: build
+demo: deps-demo build-demo-tools
+	$(STEP) "run the demo (scripts/demo.sh)"
 	scripts/demo.sh $(BUILD)
+	$(STEP) "demo done"
 
 # Perturbation sweeps: sweep-demo, sweep-report (docs/sweeps.md).
 include scripts/sweep-targets.mk

@@ -1,4 +1,4 @@
-# ROS 1 bags through Debian's librosbag_storage (scripts/packages/bags.txt). The Debian package's pkg-config
+# ROS 1 bags through Debian's librosbag_storage (scripts/packages/build.txt). The Debian package's pkg-config
 # and CMake files want a ROS build environment, so the libraries are found by name and the include folders
 # of its header-only dependencies (pluginlib and what it includes) are listed here.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)

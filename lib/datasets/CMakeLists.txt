@@ -1,6 +1,6 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED) # calibration files (scripts/packages/convert.txt)
+find_package(yaml-cpp REQUIRED) # calibration files (scripts/packages/build.txt)
 # ROS bags (lib/bag), also when SLAMFUSE_ONLY leaves that folder out.
 if(NOT TARGET slam_bag)
   add_subdirectory(${CMAKE_SOURCE_DIR}/lib/bag ${CMAKE_BINARY_DIR}/lib/bag)

@@ -17,10 +17,7 @@ here=scripts/docker
 for tool in slam-run slam-adapter slam-convert slam-eval stream-fixture fault-adapter; do
   [ -x "$bin/$tool" ] || { echo "test-docker: $bin/$tool is not built" >&2; exit 1; }
 done
-if ! command -v dockerd > /dev/null; then
-  echo "test-docker: installing docker.io"
-  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends docker.io > /dev/null
-fi
+scripts/deps.sh docker > /dev/null # docker.io, unless another engine is there
 
 dir=$(mktemp -d /tmp/slamfuse-docker.XXXXXX)
 box=slamfuse-test-box

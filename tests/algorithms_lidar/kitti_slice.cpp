@@ -16,7 +16,7 @@ namespace slamfuse::test {
 const std::string& kitti_stream() {
     static const std::string path = [] {
         const std::string p = temp_dir() + "/kitti_lidar.slam";
-        const std::string slice = data_dir() + "/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync";
+        const std::string slice = data_dir("kitti/raw/2011_09_26/2011_09_26_drive_0013_sync");
         const Run r = sh(bin("slam-convert") + " kitti --no-images '" + slice + "' > '" + p + "'");
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         return p;

@@ -14,10 +14,10 @@ using namespace slamfuse::test::orb;
 namespace {
 
 std::string teddy() {
-    return "tum '" + data_dir() + "/tum/rgbd_dataset_freiburg3_teddy'";
+    return "tum '" + data_dir("tum/rgbd_dataset_freiburg3_teddy") + "'";
 }
 std::string euroc() {
-    const std::string dir = data_dir() + "/euroc/V1_01_easy";
+    const std::string dir = data_dir("euroc/V1_01_easy");
     return "euroc '" + dir + "' --groundtruth '" + dir +
            "/mav0/state_groundtruth_estimate0/groundtruth_tum.txt'";
 }
@@ -62,7 +62,7 @@ TEST_CASE("orb stereo: EuRoC V1_01 at rest stays within 2 cm") {
 
 TEST_CASE("orb stereo: KITTI odometry 03 smoke run") {
     const std::string out =
-        run_orb(converted("kitti '" + data_dir() + "/kitti/odometry/dataset/sequences/03' 2>/dev/null"));
+        run_orb(converted("kitti '" + data_dir("kitti/odometry/dataset/sequences/03") + "' 2>/dev/null"));
     const RunOutput run = read_run_output(out);
     CHECK(run.poses.size() == 5);
     // poses/03.txt: 3.85 m forward in 5 frames.

@@ -17,9 +17,9 @@ namespace {
 const std::string& teddy45() {
     static const std::string path = [] {
         const std::string p = temp_dir() + "/teddy45.slam";
-        const Run r = sh(bin("slam-convert") + " tum '" + data_dir() +
-                         "/tum/rgbd_dataset_freiburg3_teddy' 2>/dev/null | " + bin("slam-fuzz") + " -c '" +
-                         SLAMFUSE_SOURCE_DIR + "/tests/algorithms_orb/keep45.json' > '" + p + "'");
+        const Run r = sh(bin("slam-convert") + " tum '" + data_dir("tum/rgbd_dataset_freiburg3_teddy") +
+                         "' 2>/dev/null | " + bin("slam-fuzz") + " -c '" + SLAMFUSE_SOURCE_DIR +
+                         "/tests/algorithms_orb/keep45.json' > '" + p + "'");
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         return p;
     }();
@@ -130,7 +130,7 @@ TEST_CASE("orb: an unusable camera description is one error and a wrong one stil
 
 TEST_CASE("orb: a bad parameter is a usage error (exit 2) and a mode without its sensors is one error") {
     const std::string& kitti =
-        converted("kitti '" + data_dir() + "/kitti/odometry/dataset/sequences/03' 2>/dev/null");
+        converted("kitti '" + data_dir("kitti/odometry/dataset/sequences/03") + "' 2>/dev/null");
     for (const char* param : {"mode=lidar", "features=5", "ransac_px=-1", "scale_factor=1"}) {
         CAPTURE(param);
         CHECK(sh(bin("slam-run") + " orb --param " + param + " < '" + kitti + "' > /dev/null").exit_code ==

@@ -24,8 +24,8 @@ namespace {
 const std::string& teddy_stream() {
     static const std::string path = [] {
         const std::string p = temp_dir() + "/teddy.slam";
-        const Run r = sh(bin("slam-convert") + " tum '" + data_dir() +
-                         "/tum/rgbd_dataset_freiburg3_teddy' > '" + p + "'");
+        const Run r = sh(bin("slam-convert") + " tum '" + data_dir("tum/rgbd_dataset_freiburg3_teddy") +
+                         "' > '" + p + "'");
         REQUIRE_MESSAGE(r.exit_code == 0, r.err);
         return p;
     }();

@@ -38,7 +38,7 @@ TEST_CASE("shared bags: topics, types and counts as python3-rosbag reads them") 
     const auto bags = reference()["bags"]; // items() of a temporary would dangle
     for (const auto& [name, ref] : bags.items()) {
         INFO(name);
-        const bag::Bag b(test::data_dir() + "/bags/" + name);
+        const bag::Bag b(test::data_dir("bags/") + name);
         const auto topics = b.topics();
         CHECK(topics.size() == ref["topics"].size());
         for (const auto& t : topics) {
@@ -54,7 +54,7 @@ TEST_CASE("shared bags: pose topics, including /tf of the lz4 bag") {
         for (const auto& [topic, poses] : ref["poses"].items()) {
             INFO(name << " " << topic);
             bag::BagSpec spec;
-            REQUIRE(bag::parse_bag_spec("bag:" + test::data_dir() + "/bags/" + name + ":" + topic, spec));
+            REQUIRE(bag::parse_bag_spec("bag:" + test::data_dir("bags/") + name + ":" + topic, spec));
             const geometry::Trajectory t = bag::read_bag_trajectory(spec);
             const std::size_t n = poses["count"].get<std::size_t>();
             REQUIRE(t.size() == n);
@@ -65,7 +65,7 @@ TEST_CASE("shared bags: pose topics, including /tf of the lz4 bag") {
 }
 
 TEST_CASE("slam-eval bag:FILE:/tf on the lz4 bag: every pose paired, zero error against itself") {
-    const std::string tf = "bag:" + test::data_dir() + "/bags/tf_example.bag:/tf";
+    const std::string tf = "bag:" + test::data_dir("bags/tf_example.bag") + ":/tf";
     const test::Run r = test::sh(test::bin("slam-eval") + " --gt " + tf + " --est " + tf +
                                  "@base_footprint --align none --json");
     INFO(r.err);

@@ -35,7 +35,7 @@ void expect_failure(const Outcome& o, const std::string& names) {
 
 /// A TUM folder of the first `n` teddy frames, with the image folders linked.
 std::string small_tum(int n) {
-    const std::string src = test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy";
+    const std::string src = test::data_dir("tum/rgbd_dataset_freiburg3_teddy");
     const std::string dir = test::temp_dir() + "/rgbd_dataset_freiburg3_small";
     fs::create_directories(dir);
     fs::create_directory_symlink(fs::absolute(src + "/rgb"), dir + "/rgb");
@@ -46,7 +46,7 @@ std::string small_tum(int n) {
 }
 
 std::string small_raw_kitti() {
-    const std::string src = test::data_dir() + "/kitti/raw/2011_09_26";
+    const std::string src = test::data_dir("kitti/raw/2011_09_26");
     const std::string date = test::temp_dir() + "/2011_09_26";
     const std::string drive = date + "/2011_09_26_drive_0013_sync";
     fs::create_directories(drive);
@@ -77,11 +77,10 @@ TEST_CASE("bad input: tum image that is not a PNG, records before it still arriv
     fs::create_directories(bad);
     std::ofstream(bad + "/x.png") << "not a png";
     // Keep the 5 good frames, then a sixth RGB frame (paired with the 6th depth) that is garbage.
-    test::sh("head -n 9 " + test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/depth.txt > " + dir +
+    test::sh("head -n 9 " + test::data_dir("tum/rgbd_dataset_freiburg3_teddy/depth.txt") + " > " + dir +
              "/depth.txt");
-    test::sh("sed -n 9p " + test::data_dir() +
-             "/tum/rgbd_dataset_freiburg3_teddy/rgb.txt | awk '{print $1\" rgbbad/x.png\"}' >> " + dir +
-             "/rgb.txt");
+    test::sh("sed -n 9p " + test::data_dir("tum/rgbd_dataset_freiburg3_teddy/rgb.txt") +
+             " | awk '{print $1\" rgbbad/x.png\"}' >> " + dir + "/rgb.txt");
     const std::string out = test::temp_dir() + "/partial.slf";
     const auto r = test::sh(test::bin("slam-convert") + " tum " + dir + " -o " + out);
     CHECK(r.exit_code == 1);
@@ -100,7 +99,7 @@ TEST_CASE("bad input: tum with no depth near any RGB image, and an unknown camer
     const std::string other = test::temp_dir() + "/my_room";
     fs::create_directories(other);
     fs::copy(dir, other, fs::copy_options::recursive | fs::copy_options::copy_symlinks);
-    test::sh("cp " + test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/depth.txt " + other +
+    test::sh("cp " + test::data_dir("tum/rgbd_dataset_freiburg3_teddy/depth.txt") + " " + other +
              "/depth.txt");
     expect_failure(run_convert("tum " + other), "--camera");
 }
@@ -120,9 +119,10 @@ TEST_CASE("bad input: kitti timestamps that do not match the frames, a missing c
 
     drive = small_raw_kitti();
     fs::create_directories(drive + "/velodyne_points/data");
-    test::sh("head -n 40 " + test::data_dir() +
-             "/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync/velodyne_points/timestamps.txt > " + drive +
-             "/velodyne_points/timestamps.txt");
+    test::sh(
+        "head -n 40 " +
+        test::data_dir("kitti/raw/2011_09_26/2011_09_26_drive_0013_sync/velodyne_points/timestamps.txt") +
+        " > " + drive + "/velodyne_points/timestamps.txt");
     for (int i = 0; i < 40; ++i) {
         char name[32];
         std::snprintf(name, sizeof name, "/%010d.bin", i);
@@ -135,15 +135,15 @@ TEST_CASE("bad input: kitti odometry poses that do not match the frames") {
     const std::string root = test::temp_dir() + "/dataset";
     fs::create_directories(root + "/sequences");
     fs::create_directories(root + "/poses");
-    fs::copy(test::data_dir() + "/kitti/odometry/dataset/sequences/03", root + "/sequences/03",
+    fs::copy(test::data_dir("kitti/odometry/dataset/sequences/03"), root + "/sequences/03",
              fs::copy_options::recursive);
-    test::sh("head -n 4 " + test::data_dir() + "/kitti/odometry/dataset/poses/03.txt > " + root +
+    test::sh("head -n 4 " + test::data_dir("kitti/odometry/dataset/poses/03.txt") + " > " + root +
              "/poses/03.txt");
     expect_failure(run_convert("kitti " + root + "/sequences/03"), "poses/03.txt");
 }
 
 TEST_CASE("bad input: euroc left and right cameras that disagree, a broken sensor.yaml") {
-    const std::string src = test::data_dir() + "/euroc/V1_01_easy/mav0";
+    const std::string src = test::data_dir("euroc/V1_01_easy/mav0");
     std::string dir = test::temp_dir() + "/mav0";
     fs::copy(src, dir, fs::copy_options::recursive);
     test::sh("sed -i '$d' " + dir + "/cam1/data.csv");

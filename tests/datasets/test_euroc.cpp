@@ -15,7 +15,7 @@ const std::string kV101 = "/euroc/V1_01_easy";
 }
 
 TEST_CASE("euroc: 30 stereo pairs, calibration, IMU rows in the frames they precede, TUM ground truth") {
-    const std::string dir = test::data_dir() + kV101;
+    const std::string dir = test::data_dir(kV101);
     const std::string gt_file = dir + "/mav0/state_groundtruth_estimate0/groundtruth_tum.txt";
     const auto c = test::convert(
         [&](auto& ctx) { return datasets::convert_euroc(test::euroc_options(dir, gt_file), ctx); });
@@ -83,12 +83,11 @@ TEST_CASE("euroc: 30 stereo pairs, calibration, IMU rows in the frames they prec
 TEST_CASE("euroc: ground truth from the official data.csv (17 columns, w first)") {
     // A folder with V1_01's sensors and V1_02's ground-truth CSV (its poses all come after the frames).
     const std::string dir = test::temp_dir() + "/seq";
-    const std::string src = test::data_dir() + kV101 + "/mav0";
+    const std::string src = test::data_dir(kV101) + "/mav0";
     fs::create_directories(dir + "/mav0/state_groundtruth_estimate0");
     for (const char* s : {"cam0", "cam1", "imu0"})
         fs::create_directory_symlink(fs::absolute(src + "/" + s), dir + "/mav0/" + s);
-    const std::string csv =
-        test::data_dir() + "/euroc/V1_02_medium/mav0/state_groundtruth_estimate0/data.csv";
+    const std::string csv = test::data_dir("euroc/V1_02_medium/mav0/state_groundtruth_estimate0/data.csv");
     fs::create_symlink(fs::absolute(csv), dir + "/mav0/state_groundtruth_estimate0/data.csv");
     const auto c =
         test::convert([&](auto& ctx) { return datasets::convert_euroc(test::euroc_options(dir, ""), ctx); });

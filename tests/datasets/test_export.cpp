@@ -25,8 +25,8 @@ std::string convert_cmd() {
 TEST_CASE("export: EuRoC ground truth as TUM equals the TUM file it came from") {
     const std::string dir = test::temp_dir();
     const std::string gt =
-        test::data_dir() + "/euroc/V1_01_easy/mav0/state_groundtruth_estimate0/groundtruth_tum.txt";
-    REQUIRE(test::sh(convert_cmd() + " euroc " + test::data_dir() + "/euroc/V1_01_easy --groundtruth " + gt +
+        test::data_dir("euroc/V1_01_easy/mav0/state_groundtruth_estimate0/groundtruth_tum.txt");
+    REQUIRE(test::sh(convert_cmd() + " euroc " + test::data_dir("euroc/V1_01_easy") + " --groundtruth " + gt +
                      " -o " + dir + "/s.slf")
                 .exit_code == 0);
     const auto r =
@@ -46,13 +46,13 @@ TEST_CASE("export: EuRoC ground truth as TUM equals the TUM file it came from") 
 
 TEST_CASE("export: KITTI odometry poses as KITTI equal poses/03.txt, images as PNG equal the originals") {
     const std::string dir = test::temp_dir();
-    const std::string seq = test::data_dir() + "/kitti/odometry/dataset/sequences/03";
+    const std::string seq = test::data_dir("kitti/odometry/dataset/sequences/03");
     REQUIRE(test::sh(convert_cmd() + " kitti " + seq + " -o " + dir + "/s.slf").exit_code == 0);
     const auto r = test::sh(convert_cmd() + " export -i " + dir + "/s.slf --format kitti -o " + dir +
                             "/03.txt --times " + dir + "/times.txt --images " + dir +
                             "/png --frames 1:2 --image-sensor image_0");
     REQUIRE(r.exit_code == 0);
-    const auto a = test::text_rows(test::data_dir() + "/kitti/odometry/dataset/poses/03.txt"),
+    const auto a = test::text_rows(test::data_dir("kitti/odometry/dataset/poses/03.txt")),
                b = test::text_rows(dir + "/03.txt");
     REQUIRE(a.size() == 5);
     REQUIRE(b.size() == 5);

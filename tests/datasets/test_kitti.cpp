@@ -86,7 +86,7 @@ std::vector<DevkitPose> devkit_poses(const std::string& oxts_dir, int count) {
 } // namespace
 
 TEST_CASE("kitti raw: 40 frames, calibration, OXTS poses as the devkit computes them") {
-    const std::string dir = test::data_dir() + kRaw;
+    const std::string dir = test::data_dir(kRaw);
     const auto c =
         test::convert([&](auto& ctx) { return datasets::convert_kitti(test::kitti_options(dir), ctx); });
     REQUIRE(c.complete);
@@ -145,7 +145,7 @@ TEST_CASE("kitti raw: 40 frames, calibration, OXTS poses as the devkit computes 
 }
 
 TEST_CASE("kitti raw: LiDAR points are the .bin values with rings and times, images have their pixels") {
-    const std::string dir = test::data_dir() + kRaw;
+    const std::string dir = test::data_dir(kRaw);
     const auto c =
         test::convert([&](auto& ctx) { return datasets::convert_kitti(test::kitti_options(dir), ctx); });
     const auto& velo = c.sensor("velodyne");
@@ -195,7 +195,7 @@ TEST_CASE("kitti raw: LiDAR points are the .bin values with rings and times, ima
 }
 
 TEST_CASE("kitti odometry: 5 stereo pairs, P0/P1, poses of 03.txt, nominal stamps without times.txt") {
-    const std::string dir = test::data_dir() + kOdo + "/sequences/03";
+    const std::string dir = test::data_dir(kOdo) + "/sequences/03";
     const auto c =
         test::convert([&](auto& ctx) { return datasets::convert_kitti(test::kitti_options(dir), ctx); });
     REQUIRE(c.complete);
@@ -210,7 +210,7 @@ TEST_CASE("kitti odometry: 5 stereo pairs, P0/P1, poses of 03.txt, nominal stamp
     CHECK(c.of(stream::RecordType::Image, cam1.id).size() == 5);
     const auto gt = c.of(stream::RecordType::GroundTruthPose, c.sensor("poses").id);
     REQUIRE(gt.size() == 5);
-    const auto rows = test::text_rows(test::data_dir() + kOdo + "/poses/03.txt");
+    const auto rows = test::text_rows(test::data_dir(kOdo) + "/poses/03.txt");
     for (std::size_t f : {std::size_t{0}, std::size_t{4}}) {
         const auto p = test::pose_of(*gt[f]).pose;
         CHECK(p.t[0] == doctest::Approx(std::stod(rows[f][3])));
@@ -229,7 +229,7 @@ TEST_CASE("kitti odometry: Velodyne scans, Tr, times.txt and poses in a layout b
     // odometry Velodyne files); Tr, times.txt and poses/07.txt are written here with known values.
     const std::string root = test::temp_dir() + "/dataset";
     const std::string seq = root + "/sequences/07";
-    const std::string raw = test::data_dir() + kRaw + "/velodyne_points/data";
+    const std::string raw = test::data_dir(kRaw) + "/velodyne_points/data";
     std::filesystem::create_directories(seq + "/velodyne");
     std::filesystem::create_directories(root + "/poses");
     std::ofstream times(seq + "/times.txt"), poses(root + "/poses/07.txt");

@@ -14,7 +14,7 @@ const std::string kTeddy = "/tum/rgbd_dataset_freiburg3_teddy";
 }
 
 TEST_CASE("tum: fr3/teddy pairs as associate.py, fr3 intrinsics, depth scale 5000, all ground truth") {
-    const std::string dir = test::data_dir() + kTeddy;
+    const std::string dir = test::data_dir(kTeddy);
     const auto c =
         test::convert([&](auto& ctx) { return datasets::convert_tum(test::tum_options(dir), ctx); });
     REQUIRE(c.complete);

@@ -97,7 +97,7 @@ TEST_CASE("uzh-fpv: stereo pairs, Kalibr calibration, IMU batches, ground truth 
 TEST_CASE("uzh-fpv: the real ground-truth file through --groundtruth") {
     const std::string dir = write_sequence();
     const std::string file =
-        test::data_dir() + "/uzh-fpv/indoor_forward_5_snapdragon/indoor_forward_5_snapdragon_with_gt.txt";
+        test::data_dir("uzh-fpv/indoor_forward_5_snapdragon/indoor_forward_5_snapdragon_with_gt.txt");
     const auto c =
         test::convert([&](auto& ctx) { return datasets::convert_uzh_fpv(options(dir, file), ctx); });
     const auto gt = c.of(stream::RecordType::GroundTruthPose, c.sensor("groundtruth").id);

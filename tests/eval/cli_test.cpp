@@ -35,7 +35,7 @@ std::size_t data_lines(const std::string& path) {
 
 /// The georeferenced trajectory moved by x -> s R x + t, written as TUM.
 std::string moved_copy(const std::string& dir, double s, double yaw, const Eigen::Vector3d& t) {
-    geometry::Trajectory traj = geometry::read_trajectory(test::data_dir() + "/estimates/georeferenced.tum");
+    geometry::Trajectory traj = geometry::read_trajectory(test::data_dir("estimates/georeferenced.tum"));
     const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (auto& P : traj.poses) {
         P.translation() = s * R * P.translation() + t;
@@ -50,7 +50,7 @@ std::string moved_copy(const std::string& dir, double s, double yaw, const Eigen
 
 TEST_CASE("georeferenced.tum: UTM coordinates near 5e6 m lose no precision") {
     const std::string dir = test::temp_dir();
-    const std::string gt = test::data_dir() + "/estimates/georeferenced.tum";
+    const std::string gt = test::data_dir("estimates/georeferenced.tum");
     const std::size_t poses = data_lines(gt);
     {
         // A pure shift with no alignment: every APE is |d| exactly.
@@ -86,8 +86,8 @@ TEST_CASE("georeferenced.tum: UTM coordinates near 5e6 m lose no precision") {
 
 TEST_CASE("TUM stamps in nanoseconds are detected and give the same numbers as in seconds") {
     const std::string dir = test::temp_dir();
-    const std::string gt = test::data_dir() + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt";
-    const std::string est = test::data_dir() + "/estimates/fr2_desk_ORB.txt";
+    const std::string gt = test::data_dir("tum/rgbd_dataset_freiburg2_desk/groundtruth.txt");
+    const std::string est = test::data_dir("estimates/fr2_desk_ORB.txt");
     // The same file with each stamp "S.F" written as the integer S F000000000 (F padded to 9 digits).
     std::ifstream in(est);
     std::ofstream out(dir + "/ns.txt");
@@ -118,8 +118,8 @@ TEST_CASE("TUM stamps in nanoseconds are detected and give the same numbers as i
 
 TEST_CASE("per-frame CSV, table and --check") {
     const std::string dir = test::temp_dir();
-    const std::string gt = test::data_dir() + "/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt";
-    const std::string est = test::data_dir() + "/estimates/fr2_desk_ORB.txt";
+    const std::string gt = test::data_dir("tum/rgbd_dataset_freiburg2_desk/groundtruth.txt");
+    const std::string est = test::data_dir("estimates/fr2_desk_ORB.txt");
     const test::Run table =
         test::sh(eval_cmd("--gt " + gt + " --est " + est + " --per-frame " + dir + "/f.csv"));
     REQUIRE(table.exit_code == 0);
@@ -155,7 +155,7 @@ TEST_CASE("per-frame CSV, table and --check") {
 
 TEST_CASE("bad input: one clear line and a documented exit code") {
     const std::string dir = test::temp_dir();
-    const std::string gt = test::data_dir() + "/tum/rgbd_dataset_freiburg1_xyz/groundtruth.txt";
+    const std::string gt = test::data_dir("tum/rgbd_dataset_freiburg1_xyz/groundtruth.txt");
     std::ofstream(dir + "/bad.txt") << "# x\n1305031102.1 0 0 0 0 0 0 1\n1305031102.2 0 0 zero 0 0 0 1\n";
     std::ofstream(dir + "/late.txt")
         << "2000000000 0 0 0 0 0 0 1\n2000000001 1 0 0 0 0 0 1\n2000000002 0 1 0 0 0 0 1\n";
@@ -178,7 +178,7 @@ TEST_CASE("bad input: one clear line and a documented exit code") {
     check("--gt " + gt + " --est " + dir + "/quat.txt", 1,
           dir + "/quat.txt:2: quaternion norm 0.707107 is not 1");
     check("--gt " + gt + " --est " + dir + "/missing.txt", 1, dir + "/missing.txt: cannot open");
-    const std::string bags = test::data_dir() + "/bags/";
+    const std::string bags = test::data_dir("bags/");
     check("--gt " + gt + " --est bag:" + bags + "ROS_example.bag:/pose", 1,
           bags + "ROS_example.bag: no topic /pose (topics: ORB-SLAM, S-PTAM, groundtruth)");
     check("--gt " + gt + " --est bag:" + bags + "tf_example.bag:/tf@base_link", 1,
@@ -191,9 +191,9 @@ TEST_CASE("bad input: one clear line and a documented exit code") {
     check("--gt " + gt + " --est " + gt + " --rpe-unit km", 2, "unknown --rpe-unit 'km'");
     check("--gt " + gt, 2, "file mode needs both --gt and --est");
     check("--gt " + gt + " --est " + gt + " --align-first 0", 2, "--align-first must be >= 1");
-    check("--gt " + gt + " --est " + test::data_dir() + "/estimates/KITTI_00_ORB.txt", 1,
-          test::data_dir() + "/estimates/KITTI_00_ORB.txt has no timestamps (KITTI): give --est-times");
-    check("--gt " + gt + " --est " + test::data_dir() +
-              "/estimates/freiburg1_xyz-ORB_kf_mono.txt --align sim3 --align-first 2",
+    check("--gt " + gt + " --est " + test::data_dir("estimates/KITTI_00_ORB.txt"), 1,
+          test::data_dir("estimates/KITTI_00_ORB.txt") + " has no timestamps (KITTI): give --est-times");
+    check("--gt " + gt + " --est " + test::data_dir("estimates/freiburg1_xyz-ORB_kf_mono.txt") +
+              " --align sim3 --align-first 2",
           1, "too few pairs for an alignment: 2 (need 3)");
 }

@@ -86,9 +86,9 @@ TEST_CASE("TUM RGB frames as slam-fuzz left them: input metrics equal the refere
     std::ofstream(dir + "/dark.json") << R"({"rules": [{"kinds": "camera", "frames": {"ids": [1]},
         "perturb": [{"kind": "brightness", "delta": )"
                                       << ref["fuzz_delta"].get<int>() << "}]}]}\n";
-    const json j = run_pipeline(test::bin("slam-convert") + " tum " + test::data_dir() +
-                                    "/tum/rgbd_dataset_freiburg3_teddy | " + test::bin("slam-fuzz") + " -c " +
-                                    dir + "/dark.json",
+    const json j = run_pipeline(test::bin("slam-convert") + " tum " +
+                                    test::data_dir("tum/rgbd_dataset_freiburg3_teddy") + " | " +
+                                    test::bin("slam-fuzz") + " -c " + dir + "/dark.json",
                                 "", dir + "/f.csv");
     check_oracle(j);
     const auto rows = read_csv(dir + "/f.csv");
@@ -108,6 +108,7 @@ TEST_CASE("TUM RGB frames as slam-fuzz left them: input metrics equal the refere
 }
 
 TEST_CASE("EuRoC and KITTI stereo frames: input metrics of both cameras equal the reference script") {
+    test::require_data({"euroc/V1_01_easy", "kitti/raw/2011_09_26/2011_09_26_drive_0013_sync"});
     const std::string data = test::data_dir();
     const std::map<std::string, std::pair<std::string, std::string>> sources{
         {"euroc",

@@ -53,8 +53,8 @@ double tenengrad(const cv::Mat& g) {
 } // namespace
 
 TEST_CASE("image metrics of a real TUM frame equal plain loops") {
-    const cv::Mat gray = cv::imread(first_png(test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/rgb"),
-                                    cv::IMREAD_GRAYSCALE);
+    const cv::Mat gray =
+        cv::imread(first_png(test::data_dir("tum/rgbd_dataset_freiburg3_teddy/rgb")), cv::IMREAD_GRAYSCALE);
     REQUIRE(gray.cols == 640);
     double sum = 0, sq = 0;
     for (int y = 0; y < gray.rows; ++y)
@@ -81,8 +81,8 @@ TEST_CASE("image metrics of a real TUM frame equal plain loops") {
 }
 
 TEST_CASE("depth valid ratio of a real TUM depth image") {
-    const cv::Mat depth = cv::imread(first_png(test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/depth"),
-                                     cv::IMREAD_UNCHANGED);
+    const cv::Mat depth =
+        cv::imread(first_png(test::data_dir("tum/rgbd_dataset_freiburg3_teddy/depth")), cv::IMREAD_UNCHANGED);
     REQUIRE(depth.type() == CV_16UC1);
     std::size_t valid = 0;
     for (int y = 0; y < depth.rows; ++y)

@@ -46,7 +46,6 @@ TEST_CASE("real trajectories match the independent reference script") {
     std::ifstream in(std::string(EVAL_TEST_DIR) + "/reference_values.json");
     REQUIRE(in);
     const json reference = json::parse(in);
-    const std::string data = test::data_dir();
     const std::vector<std::string> path_options{"--gt", "--est", "--gt-times", "--est-times"};
     for (const auto& c : reference["cases"]) {
         const std::string name = c["name"];
@@ -57,10 +56,11 @@ TEST_CASE("real trajectories match the independent reference script") {
             std::string a = args[i];
             const bool is_path = i > 0 && std::find(path_options.begin(), path_options.end(),
                                                     std::string(args[i - 1])) != path_options.end();
-            if (is_path && a.rfind("bag:", 0) == 0)
-                a = "bag:" + data + "/" + a.substr(4);
-            else if (is_path)
-                a = data + "/" + a;
+            if (is_path && a.rfind("bag:", 0) == 0) { // bag:FILE:TOPIC
+                const std::size_t topic = std::min(a.find(':', 4), a.size());
+                a = "bag:" + test::data_dir(a.substr(4, topic - 4)) + a.substr(topic);
+            } else if (is_path)
+                a = test::data_dir(a);
             cmd += ' ';
             cmd += quote(a);
         }

@@ -17,6 +17,8 @@ struct RealImage {
     std::string path;
 };
 std::vector<RealImage> real_images() {
+    test::require_data({"tum/rgbd_dataset_freiburg3_teddy", "euroc/V1_01_easy",
+                        "kitti/raw/2011_09_26/2011_09_26_drive_0013_sync"});
     const std::string d = test::data_dir();
     return {{"tum", d + "/tum/rgbd_dataset_freiburg3_teddy/rgb/1341841873.405959.png"},
             {"euroc", d + "/euroc/V1_01_easy/mav0/cam0/data/1403715274312143104.png"},

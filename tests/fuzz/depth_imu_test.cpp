@@ -14,8 +14,7 @@ using namespace slamfuse;
 namespace {
 
 cv::Mat tum_depth_metres() {
-    const std::string path =
-        test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/depth/1341841873.405990.png";
+    const std::string path = test::data_dir("tum/rgbd_dataset_freiburg3_teddy/depth/1341841873.405990.png");
     const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
     REQUIRE_MESSAGE(raw.type() == CV_16U, "cannot read " << path << " (set SLAM_DATA)");
     cv::Mat m;
@@ -29,7 +28,7 @@ cv::Mat apply(const std::string& kind, const fuzz::Values& v, const cv::Mat& in,
 }
 
 std::vector<stream::ImuSample> euroc_imu() {
-    const std::string path = test::data_dir() + "/euroc/V1_01_easy/mav0/imu0/data.csv";
+    const std::string path = test::data_dir("euroc/V1_01_easy/mav0/imu0/data.csv");
     std::ifstream in(path);
     REQUIRE_MESSAGE(in, "cannot read " << path);
     std::vector<stream::ImuSample> out;

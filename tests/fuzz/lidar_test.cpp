@@ -15,7 +15,7 @@ std::vector<Point> kitti_scan(int frame) {
     char name[32];
     std::snprintf(name, sizeof name, "%010d.bin", frame);
     const std::string path =
-        test::data_dir() + "/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync/velodyne_points/data/" + name;
+        test::data_dir("kitti/raw/2011_09_26/2011_09_26_drive_0013_sync/velodyne_points/data/") + name;
     std::ifstream in(path, std::ios::binary);
     REQUIRE_MESSAGE(in, "cannot read " << path << " (set SLAM_DATA)");
     std::vector<Point> points;

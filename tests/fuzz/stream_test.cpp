@@ -317,7 +317,7 @@ TEST_CASE("fuzz stream: every example config parses and explains") {
 }
 
 TEST_CASE("fuzz stream: real TUM RGB-D frames through the stage: colour brightness and depth range limits") {
-    const std::string tum = test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy";
+    const std::string tum = test::data_dir("tum/rgbd_dataset_freiburg3_teddy");
     const std::vector<std::pair<std::string, std::string>> frames = {
         {"1341841873.405959", "1341841873.405990"}, {"1341841873.441849", "1341841873.441855"}};
     std::vector<cv::Mat> rgb, depth;

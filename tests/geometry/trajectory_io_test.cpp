@@ -73,6 +73,7 @@ TEST_CASE("EuRoC CSV: ns stamps, quaternion w first, extra columns ignored") {
 }
 
 TEST_CASE("the real files read with their sizes") {
+    test::require_data({"tum/rgbd_dataset_freiburg2_desk", "kitti/odometry/dataset", "euroc/V1_02_medium"});
     const std::string d = test::data_dir();
     std::vector<std::string> warnings;
     ReadOptions o;

@@ -275,7 +275,7 @@ TEST_CASE("order rules: stream info first, data only from declared sensors, an e
     }
 }
 
-TEST_CASE("unknown ancillary records are returned; unknown critical records are refused") {
+TEST_CASE("unknown ancillary records are returned, unknown critical records are refused") {
     auto write_with = [](std::uint32_t type) {
         const std::string file = test::temp_dir() + "/u.slf";
         std::FILE* f = std::fopen(file.c_str(), "wb");

@@ -11,10 +11,12 @@ target_compile_definitions(slam_test_support PUBLIC SLAMFUSE_BIN_DIR="${CMAKE_BI
 add_executable(stream-fixture stream_fixture.cpp)
 target_link_libraries(stream-fixture PRIVATE slam_cli slam_test_streams)
 
-# slamfuse_add_tests(NAME sources... [LIBS libs...]): a doctest executable whose cases CTest runs one by one.
+# slamfuse_add_tests(NAME sources... [LIBS libs...]): a doctest executable whose cases CTest runs one by one;
+# a case whose dataset slice is absent exits 77 (test::data_dir(folder)), which CTest reports as skipped.
 function(slamfuse_add_tests name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE slam_test_support ${ARG_LIBS})
-  doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES ENVIRONMENT "SLAM_DATA=$ENV{SLAM_DATA}")
+  doctest_discover_tests(${name} TEST_PREFIX "${name}:"
+                         PROPERTIES ENVIRONMENT "SLAMFUSE_CTEST=1" SKIP_RETURN_CODE 77)
 endfunction()

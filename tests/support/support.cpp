@@ -6,8 +6,10 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <string_view>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -27,6 +29,37 @@ struct TempRoot {
     }
 };
 
+/// Where each dataset of the slices comes from (README, "Data").
+std::string dataset_source(std::string_view folder) {
+    static const std::pair<std::string_view, std::string_view> sources[] = {
+        {"kitti/raw", "KITTI raw data, https://www.cvlibs.net/datasets/kitti/raw_data.php"},
+        {"kitti/odometry", "KITTI odometry, https://www.cvlibs.net/datasets/kitti/eval_odometry.php"},
+        {"tum", "TUM RGB-D, https://cvg.cit.tum.de/data/datasets/rgbd-dataset/download"},
+        {"euroc", "EuRoC MAV, https://projects.asl.ethz.ch/datasets/doku.php?id=kmavvisualinertialdatasets"},
+        {"uzh-fpv", "UZH-FPV drone racing, https://fpv.ifi.uzh.ch/datasets/"},
+        {"estimates", "evo's test data, https://github.com/MichaelGrupp/evo/tree/master/test/data"},
+        {"bags", "evo's test data, https://github.com/MichaelGrupp/evo/tree/master/test/data"},
+    };
+    for (const auto& [prefix, source] : sources)
+        if (folder.substr(0, prefix.size()) == prefix) return std::string(source);
+    return "see README, \"Data\"";
+}
+
+[[noreturn]] void skip_missing(std::string_view folder) {
+    std::string line = "skipped: needs ";
+    line += data_dir();
+    line += '/';
+    line += folder;
+    line += " (";
+    line += dataset_source(folder);
+    line += "; set SLAM_DATA, see README \"Data\")";
+    if (const char* ctest = std::getenv("SLAMFUSE_CTEST"); ctest && *ctest) {
+        std::fprintf(stderr, "%s\n", line.c_str());
+        std::exit(77);
+    }
+    throw std::runtime_error(line);
+}
+
 std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -45,6 +78,20 @@ std::string temp_dir() {
 std::string data_dir() {
     if (const char* env = std::getenv("SLAM_DATA"); env && *env) return env;
     return (fs::path(SLAMFUSE_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal().string();
+}
+
+std::string data_dir(std::string_view folder) {
+    while (!folder.empty() && folder.front() == '/')
+        folder.remove_prefix(1);
+    std::string path = data_dir() + "/";
+    path += folder;
+    if (!fs::exists(path)) skip_missing(folder);
+    return path;
+}
+
+void require_data(std::initializer_list<std::string_view> folders) {
+    for (const std::string_view folder : folders)
+        data_dir(folder);
 }
 
 std::string bin(const std::string& tool) {
