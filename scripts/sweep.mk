@@ -24,7 +24,7 @@ EVAL_FAIL_FLAGS  = $(if $(SWEEP_FAIL_APE),--fail-ape $(SWEEP_FAIL_APE)) \
                    $(if $(SWEEP_FAIL_RPE),--fail-rpe $(SWEEP_FAIL_RPE)) \
                    $(if $(SWEEP_FAIL_STUCK),--fail-stuck $(SWEEP_FAIL_STUCK)) \
                    $(if $(SWEEP_FAIL_TIME),--fail-time $(SWEEP_FAIL_TIME))
-EVAL_FLAGS ?= $(EVAL_JSON_FLAG) --no-input-metrics
+EVAL_FLAGS ?= $(EVAL_JSON_FLAG)
 # -----------------------------------------------------------------------------------------------------
 PYTHON ?= python3
 

@@ -95,11 +95,13 @@ std::string to_json(const Summary& s) {
                        {"fps", number(s.timing->fps)},
                        {"total_s", number(s.timing->total_s)}};
     if (s.peak_rss_mb) j["memory"] = {{"peak_rss_mb", number(*s.peak_rss_mb)}};
-    if (!s.input_metrics.empty()) {
+    for (const auto& [key, metrics] : {std::pair{"input_metrics", &s.input_metrics},
+                                       std::pair{"perturbed_input_metrics", &s.perturbed_input_metrics}}) {
+        if (metrics->empty()) continue;
         ordered_json im = ordered_json::object();
-        for (const auto& [name, st] : s.input_metrics)
+        for (const auto& [name, st] : *metrics)
             im[name] = stats_json(st);
-        j["input_metrics"] = im;
+        j[key] = im;
     }
     if (!s.events.empty()) {
         ordered_json ev = ordered_json::array();

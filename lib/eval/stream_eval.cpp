@@ -208,6 +208,13 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
     if (c.peak_rss >= 0) summary.peak_rss_mb = static_cast<double>(c.peak_rss) / (1024.0 * 1024.0);
     for (const auto& [name, values] : c.input_values)
         summary.input_metrics[name] = statistics(values);
+    std::map<std::string, std::vector<double>> perturbed;
+    for (const auto& [frame, data] : c.frames)
+        if (!data.perturbation.empty())
+            for (const auto& [name, v] : data.inputs)
+                perturbed[name].push_back(v);
+    for (const auto& [name, values] : perturbed)
+        summary.perturbed_input_metrics[name] = statistics(values);
     summary.events = c.events;
     summary.failure = detect_failure(summary.frames, est.poses, c.events, config.failure);
 

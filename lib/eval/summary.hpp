@@ -66,6 +66,7 @@ struct Summary {
     std::optional<TimingSummary> timing;
     std::optional<double> peak_rss_mb;
     std::map<std::string, Statistics> input_metrics;
+    std::map<std::string, Statistics> perturbed_input_metrics; // over the frames with a perturbation record
     std::vector<EventSeen> events;
     FailureResult failure;
     std::optional<StreamSeen> stream;

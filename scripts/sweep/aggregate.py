@@ -19,10 +19,13 @@ import sweeplib  # noqa: E402
 RESULT_COLUMNS = ["sweep", "cell", "algorithm", "dataset", "perturbation", "param", "value", "repeat", "seed",
                   "stage", "status", "failed", "why", "failure_frame", "ate_rmse", "ate_mean", "ate_median",
                   "ate_std", "ate_min", "ate_max", "rpe_rmse", "rpe_mean", "rpe_max", "pairs", "frames",
-                  "compute_total_s", "compute_mean_ms", "compute_max_ms", "wall_s", "fuzz_rc", "run_rc",
-                  "eval_rc", "host", "slurm_job"]
+                  "compute_total_s", "compute_mean_ms", "compute_max_ms", "quality_metric", "quality", "wall_s",
+                  "fuzz_rc", "run_rc", "eval_rc", "host", "slurm_job"]
 SUMMARY_COLUMNS = ["algorithm", "dataset", "perturbation", "param", "value", "repeats", "done", "failures",
-                   "failure", "ate_rmse_mean", "ate_rmse_std", "rpe_rmse_mean", "compute_mean_ms", "wall_s_mean"]
+                   "failure", "ate_rmse_mean", "ate_rmse_std", "rpe_rmse_mean", "compute_mean_ms", "quality_metric",
+                   "quality_mean", "wall_s_mean"]
+# The input-quality metric (slam-eval's) that each perturbation kind acts on, as the SLAMFuse paper plots it.
+QUALITY = {"brightness": "brightness", "contrast": "contrast", "blur": "sharpness"}
 BREAKPOINT_COLUMNS = ["algorithm", "dataset", "perturbation", "param", "baseline", "side", "partial_from",
                       "total_from"]
 
@@ -67,7 +70,7 @@ def cell_row(spec, cell, cell_dir):
     row = {k: "" for k in RESULT_COLUMNS}
     row.update(sweep=spec["name"], cell=cell["id"], algorithm=cell["algorithm"], dataset=cell["dataset"],
                perturbation=cell["perturbation"], param=cell["param"], value=cell["value"], repeat=cell["repeat"],
-               seed=cell["seed"], stage=cell["stage"])
+               seed=cell["seed"], stage=cell["stage"], quality_metric=QUALITY.get(cell["perturbation"], ""))
     done_path = os.path.join(cell_dir, "done")
     if not os.path.exists(done_path):
         row.update(status="missing")
@@ -99,6 +102,9 @@ def cell_row(spec, cell, cell_dir):
                    pairs=fmt(traj.get("pairs")), frames=fmt(timing.get("frames")),
                    compute_total_s=fmt(timing.get("total_s")), compute_mean_ms=fmt(cms.get("mean")),
                    compute_max_ms=fmt(cms.get("max")))
+        # The mean quality of the perturbed frames (of every frame when none was perturbed: the baseline).
+        quality = (ev.get("perturbed_input_metrics") or ev.get("input_metrics") or {}).get(row["quality_metric"])
+        row["quality"] = fmt((quality or {}).get("mean"))
         if "ape" not in traj:  # nothing to measure the error with is a failure of the cell
             notes = [w for w in ev.get("warnings", []) if "trajectory" in w]
             why.append(notes[0] if notes else "no trajectory metrics")
@@ -149,6 +155,8 @@ def summarise(rows):
                     "ate_rmse_std": statistics.pstdev(ate) if len(ate) > 1 else (0.0 if ate else None),
                     "rpe_rmse_mean": mean([v for v in (number(r["rpe_rmse"]) for r in done) if v is not None]),
                     "compute_mean_ms": mean([v for v in (number(r["compute_mean_ms"]) for r in done) if v is not None]),
+                    "quality_metric": rs[0]["quality_metric"],
+                    "quality_mean": mean([v for v in (number(r["quality"]) for r in done) if v is not None]),
                     "wall_s_mean": mean([v for v in (number(r["wall_s"]) for r in done) if v is not None])})
     return out
 

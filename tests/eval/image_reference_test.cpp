@@ -91,6 +91,13 @@ TEST_CASE("TUM RGB frames as slam-fuzz left them: input metrics equal the refere
                                     dir + "/dark.json",
                                 "", dir + "/f.csv");
     check_oracle(j);
+    // Only frame 1 carried a perturbation record: the statistics of the perturbed frames are its own.
+    const json& perturbed = j["perturbed_input_metrics"];
+    CHECK(perturbed["brightness"]["n"] == 1);
+    CHECK(perturbed["brightness"]["mean"].get<double>() ==
+          doctest::Approx(ref["fuzzed"]["brightness"].get<double>()).epsilon(1e-8));
+    CHECK(perturbed["sharpness"]["mean"].get<double>() ==
+          doctest::Approx(ref["fuzzed"]["sharpness"].get<double>()).epsilon(1e-8));
     const auto rows = read_csv(dir + "/f.csv");
     for (const json& e : ref["cameras"][""]) {
         const long frame = e["frame"].get<long>();

@@ -5,6 +5,8 @@ import csv
 import glob
 import json
 import os
+import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -139,6 +141,98 @@ class Aggregation(unittest.TestCase):
             subprocess.run([sys.executable, os.path.join(SCRIPTS, "aggregate.py"), out], check=True, capture_output=True)
             rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
             self.assertEqual([(r["status"], r["why"], r["run_rc"]) for r in rows], [("failed", reason, "5")] * 2)
+
+
+class PaperPlot(unittest.TestCase):
+    """The SLAMFuse paper's plot from hand-written cells: two datasets, brightness -2..2, 2 repeats. Cell
+    (d, v, r): ATE RMSE = 0.05 (d1) or 0.08 (d2) + 0.1 |v| + 0.01 r; mean brightness of the perturbed frames
+    100 + 20 v + r (at the identity 0 nothing is perturbed: every frame's, 120). d1 fails totally at -2
+    (no error left) and partly at 2 (repeat 1)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        out = cls.out = cls.tmp.name
+        spec = {"name": "t", "datasets": {"d1": {"convert": "true"}, "d2": {"convert": "true"}}, "algorithms": ["a"],
+                "perturbation": {"kind": "brightness", "param": "delta", "kinds": ["camera"], "identity": 0},
+                "values": [-2, -1, 0, 1, 2], "repeats": 2}
+        write(os.path.join(out, "s.json"), json.dumps(spec))
+        subprocess.run([sys.executable, os.path.join(SCRIPTS, "expand.py"), os.path.join(out, "s.json"), out], check=True)
+        for c in sweeplib.cells(sweeplib.load(os.path.join(out, "s.json"))):
+            d, v, r = c["dataset"], c["value"], c["repeat"]
+            cell = os.path.join(out, "cells", c["id"])
+            write(os.path.join(cell, "done"), "fuzz_rc=0\nrun_rc=0\neval_rc=0\nwall_s=1\nhost=h\nslurm_job=\n")
+            total, partial = d == "d1" and v == -2, d == "d1" and v == 2 and r == 1
+            ate = (0.05 if d == "d1" else 0.08) + 0.1 * abs(v) + 0.01 * r
+            ev = {"input_metrics": {"brightness": {"mean": 120.0}}}
+            if v != 0:
+                ev["perturbed_input_metrics"] = {"brightness": {"mean": 100.0 + 20 * v + r}}
+            if not total:
+                ev.update(pairs=10, ape={"trans": {"rmse": ate, "mean": ate, "median": ate, "std": 0, "min": 0, "max": ate}})
+            ev["failure"] = {"failed": total or partial, "reason": "tracking lost" if total or partial else "", "first_frame": None}
+            write(os.path.join(cell, "eval.json"), json.dumps(ev))
+        subprocess.run([sys.executable, os.path.join(SCRIPTS, "aggregate.py"), out], check=True, capture_output=True)
+        subprocess.run([sys.executable, os.path.join(SCRIPTS, "report.py"), out], check=True, capture_output=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_quality_is_the_perturbed_frames_mean(self):
+        summary = {(s["dataset"], float(s["value"])): s for s in csv.DictReader(open(os.path.join(self.out, "summary.csv")))}
+        self.assertEqual(summary[("d2", -1)]["quality_metric"], "brightness")
+        self.assertAlmostEqual(float(summary[("d2", -1)]["quality_mean"]), 81.5)  # 100 - 20 + (1 + 2) / 2
+        self.assertAlmostEqual(float(summary[("d1", 0)]["quality_mean"]), 120)
+
+    def test_points_colours_marks_and_one_line_per_dataset(self):
+        script = open(os.path.join(self.out, "plots", "paper_a.gp")).read()
+        plot, _, data = script.partition("plot ")[2].partition("\n")
+        series = plot.split(", ")
+        blocks = [b.strip().split("\n") for b in data.split("\ne\n") if b.strip()]
+        self.assertEqual(len(series), len(blocks) + 2)  # the two key entries of the failure marks
+        rows = lambda i: [[float(x) for x in line.split()] for line in blocks[i]]
+        lines = [i for i, s in enumerate(series) if "with lines" in s]
+        self.assertEqual([series[i].split("title ")[1] for i in lines], ["'d1'", "'d2'"])
+        # d2: ATE minus the baseline's = 0.1 |v|; colour from the quality 100 + 20 v + 1.5, 120 at 0.
+        d2 = rows(lines[1])
+        self.assertEqual([r[0] for r in d2], [-2, -1, 0, 1, 2])
+        for (v, diff, q), want in zip(d2, [0.2, 0.1, 0, 0.1, 0.2]):
+            self.assertAlmostEqual(diff, want)
+            self.assertAlmostEqual(q, 120 if v == 0 else 101.5 + 20 * v)
+        self.assertIn("lc palette", series[lines[1] + 1])
+        self.assertEqual(rows(lines[1] + 1), d2)
+        # d1: no point at -2 (no error); a total failure mark (x, gnuplot point type 2) drawn at the top,
+        # 0.2 + 0.1 x (0.2 - 0) = 0.22, and a partial one (+, type 1) at 2.
+        self.assertEqual([r[0] for r in rows(lines[0])], [-1, 0, 1, 2])
+        marks = {s.split("pt ")[1].split()[0]: rows(i) for i, s in enumerate(series[:len(blocks)]) if "ps 2.4" in s}
+        self.assertEqual(len(marks["2"]), 1)
+        self.assertEqual(marks["2"][0][0], -2)
+        self.assertAlmostEqual(marks["2"][0][1], 0.22)
+        self.assertEqual(marks["1"][0][0], 2)
+        self.assertAlmostEqual(marks["1"][0][1], 0.2)
+        # The palette: quality 61.5 (lowest) -> #2c0d6b, 141.5 (highest) -> #f5d94a, 120 -> 73.125 % between.
+        self.assertIn("set cbrange [61.5:141.5]", script)
+        svg = open(os.path.join(self.out, "plots", "paper_a.svg")).read()
+        colours = {tuple(int(c) for c in m) for m in re.findall(r"rgb\(\s*(\d+),\s*(\d+),\s*(\d+)\)", svg)}
+        t = (120 - 61.5) / 80
+        for want in [(44, 13, 107), (245, 217, 74), (44 + t * 201, 13 + t * 204, 107 - t * 33)]:
+            self.assertTrue(any(all(abs(c - w) <= 2 for c, w in zip(col, want)) for col in colours), (want, colours))
+
+    def test_report_shows_it_beside_ours(self):
+        page = open(os.path.join(self.out, "report.html")).read()
+        self.assertIn("<img src='plots/paper_a.svg'", page)
+        self.assertIn("<img src='plots/d1.svg'", page)
+        self.assertLess(page.index("plots/d2.svg"), page.index("plots/paper_a.svg"))
+
+    @unittest.skipUnless(shutil.which("chromium"), "Debian's chromium (scripts/packages/diagnose.txt)")
+    def test_report_shows_every_plot_in_headless_chromium(self):
+        flags = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--disable-extensions", "--virtual-time-budget=5000",
+                 "--user-data-dir=" + os.path.join(self.out, "profile"), "--dump-dom"]
+        dom = subprocess.run(["chromium"] + flags + ["file://" + os.path.join(self.out, "report.html")],
+                             capture_output=True, text=True, timeout=120).stdout
+        self.assertIn('data-images="3"', dom)  # d1, d2 and the paper's plot for a
+        self.assertIn('data-images-broken="0"', dom)
 
 
 if __name__ == "__main__":
