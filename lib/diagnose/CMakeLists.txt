@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(slam_diagnose STATIC
-  load_stream.cpp load_csv.cpp thumbnails.cpp correlation.cpp interest.cpp windows.cpp baseline.cpp restart.cpp
+  load_stream.cpp load_csv.cpp thumbnails.cpp correlation.cpp interest.cpp windows.cpp baseline.cpp onset.cpp restart.cpp
   diagnose.cpp gnuplot.cpp plots.cpp thumbnail_files.cpp json.cpp html.cpp write_outputs.cpp)
 target_link_libraries(slam_diagnose PUBLIC slam_stream slam_eval PRIVATE slam_geometry nlohmann_json::nlohmann_json
                       opencv_core opencv_imgproc opencv_imgcodecs)

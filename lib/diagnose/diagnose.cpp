@@ -79,6 +79,11 @@ Diagnosis diagnose(const RunData& run, const Config& config) {
     }
     d.ranked_inputs = ranked(d.correlations, d.primary_error, false);
     d.ranked_perturbations = ranked(d.correlations, d.primary_error, true);
+    // The windows say what happened at each failure; the correlation over the whole run goes beside it.
+    if (!d.windows.empty()) d.headline = d.windows.front().headline;
+    if (!d.ranked_inputs.empty())
+        d.correlation_headline =
+            "most correlated with " + d.primary_error + " over the run: " + d.ranked_inputs.front();
     return d;
 }
 

@@ -27,6 +27,14 @@ struct Config {
     // once it had started, 0 for a posed one), "rpe" (local, per frame: what one bad input frame
     // spoils), "ape" (accumulated drift), or "auto" (the first of lost, rpe, ape the run has).
     std::string error = "auto";
+    // The change of each metric at a failure's onset (onset.cpp): the `onset_before` frames just before
+    // against the first `onset_after` frames of the failure, in units of the spread before (at least
+    // `onset_spread_floor` x the metric's spread over the whole run); a frame "moved" when it lies more
+    // than `onset_threshold` such spreads from the mean of the `onset_before` frames before it.
+    std::size_t onset_before = 10;
+    std::size_t onset_after = 3;
+    double onset_threshold = 3;
+    double onset_spread_floor = 0.1;
 };
 
 struct Reason {
@@ -60,6 +68,28 @@ struct MetricChange {
     double relative = kNaN;                           // change / |baseline_mean|
     double z = kNaN;                                  // change / baseline_std
     double before_z = kNaN;                           // (before_mean - baseline_mean) / baseline_std
+    // At the failure's onset (Config::onset_*): the frames just before against the first of the failure.
+    double onset_before_mean = kNaN, onset_after_mean = kNaN;
+    double onset_spread = kNaN;        // max(std before, floor x std over the run)
+    double onset_z = kNaN;             // (onset_after_mean - onset_before_mean) / onset_spread
+    std::optional<std::int64_t> moved; // the first frame that moved, relative to the onset
+    bool suspect_target = false;       // the quantity a prime-suspect perturbation acts on
+};
+
+/// A perturbation that began at or just before a failure's onset: the prime suspect.
+struct Suspect {
+    std::string kind;        // "brightness"
+    std::string description; // as the stream recorded it: "brightness(delta=-250)"
+    std::uint64_t first = 0; // the first frame of its run of perturbed frames
+};
+
+/// One ranked cause of a failure: a suspect perturbation, or an input metric that moved.
+struct Cause {
+    std::string kind; // "perturbation" or "metric"
+    std::string name; // the perturbation's description, or the metric
+    std::uint64_t frame = 0;
+    double onset_z = kNaN; // metrics: MetricChange::onset_z
+    std::string text;      // "brightness(delta=-250) began at frame 60", "brightness fell (onset z -33.2)"
 };
 
 struct Window {
@@ -70,16 +100,33 @@ struct Window {
     std::optional<std::uint64_t> peak_frame; // largest APE (else RPE) in the window
     double peak_error = kNaN;
     std::vector<EventData> events;
-    std::vector<std::string> perturbations; // distinct descriptions applied in the window
-    std::vector<MetricChange> changes;      // by |z| (largest first)
-    std::string replay;                     // slam-run ... --from-frame F --max-frames K
-    std::string pipeline;                   // the recorded upstream stages | replay
+    std::vector<std::string> perturbations;             // distinct descriptions applied in the window
+    std::vector<MetricChange> changes;                  // ranked as causes (rank_causes), else by |z|
+    std::uint64_t onset = 0;                            // the window's earliest frame of interest
+    std::optional<std::uint64_t> lost_first, lost_last; // the run of lost frames from the onset
+    std::vector<Suspect> suspects; // perturbations begun at/just before the onset, latest first
+    std::vector<Cause> causes;     // suspects, then the metrics that moved, in order
+    std::string headline;          // "frames 60-89 lost: brightness(delta=-250) began at frame 60"
+    std::string replay;            // slam-run ... --from-frame F --max-frames K
+    std::string pipeline;          // the recorded upstream stages | replay
 };
 
 /// Windows [f - N, f + N] around each frame of interest, clamped to the run and merged when they
 /// overlap or touch; ranked by their best frame's score.
 std::vector<Window> make_windows(const RunData& run, const std::vector<FrameOfInterest>& frames,
                                  const Config& config);
+
+/// Each metric's change at the onset of `window` (its earliest frame of interest) and the frame it moved
+/// first (Config::onset_*), written into window.changes; the suspects, the lost run and the headline.
+void onset_changes(const RunData& run, Window& window, const Config& config);
+
+/// Orders window.changes: the metrics that moved before those that did not, earlier before later, then a
+/// suspect's own indicator and the quantity it acts on, then |onset z|, then |z|; fills window.causes.
+void rank_causes(Window& window);
+
+/// The input metric a perturbation kind acts on directly ("brightness" -> "brightness", "blur" ->
+/// "sharpness", "contrast" -> "contrast"); "" when none.
+std::string metric_acted_on(const std::string& perturbation_kind);
 
 /// Per metric: the window's frames and the `lead` frames before it against the frames outside every
 /// window (the whole run when fewer than 3 frames lie outside).
@@ -104,6 +151,8 @@ struct Diagnosis {
     std::string primary_error;                     // "ape" when present, else "rpe", else ""
     std::vector<std::string> ranked_inputs;        // input metrics by |best spearman| with the primary error
     std::vector<std::string> ranked_perturbations; // perturbed_<kind> indicators, the same way
+    std::string headline;                          // the top window's headline ("" without windows)
+    std::string correlation_headline; // "most correlated with lost over the run: depth_valid_ratio"
 };
 
 /// Error values of the run's frames in order ("ape", "rpe", "compute_ms") or a metric (NaN where absent).

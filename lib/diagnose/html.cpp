@@ -128,10 +128,11 @@ std::string report_html(const std::string& dir, const RunData& run, const Diagno
 
     h << "<h2>Summary</h2>\n<p>" << d.frames.size() << " frames of interest in " << d.windows.size()
       << " window(s); " << run.events.size() << " event(s).";
-    if (!d.ranked_inputs.empty())
-        h << " Input metric most correlated with " << d.primary_error << ": <b>"
-          << esc(d.ranked_inputs.front()) << "</b>.";
     h << "</p>\n";
+    if (!d.headline.empty()) h << "<p id=\"headline\"><b>" << esc(d.headline) << "</b></p>\n";
+    if (!d.correlation_headline.empty())
+        h << "<p id=\"correlation-headline\" class=\"meta\">Beside it, " << esc(d.correlation_headline)
+          << ".</p>\n";
     for (const Plot& p : w.plots)
         h << "<h3>" << esc(p.title) << "</h3>\n"
           << img(dir, "plots/" + p.name + ".png", p.title, "plot") << "\n<p class=\"meta\">SVG: plots/"
@@ -177,17 +178,27 @@ std::string report_html(const std::string& dir, const RunData& run, const Diagno
               << (e.message.empty() ? "" : " (" + esc(e.message) + ")") << "</li>\n";
         for (const std::string& p : x.perturbations)
             h << "<li>perturbation applied: " << esc(p) << "</li>\n";
-        h << "</ul>\n";
+        h << "</ul>\n<p><b>" << esc(x.headline) << "</b></p>\n";
+        if (!x.causes.empty()) {
+            h << "<ol class=\"causes\">\n";
+            for (const Cause& c : x.causes)
+                h << "<li>" << esc(c.text) << "</li>\n";
+            h << "</ol>\n";
+        }
         if (!x.changes.empty()) {
             h << "<table><tr><th class=\"l\">metric</th><th>baseline mean</th><th>baseline "
                  "std</th><th>before</th><th>during</th>"
-              << "<th>change</th><th>relative</th><th>z</th></tr>\n";
+              << "<th>change</th><th>relative</th><th>z</th><th>onset before</th><th>onset after</th>"
+              << "<th>onset z</th><th>moved at</th></tr>\n";
             for (const MetricChange& m : x.changes)
                 h << "<tr><td class=\"l\">" << esc(m.metric) << "</td><td>" << f3(m.baseline_mean)
                   << "</td><td>" << f3(m.baseline_std) << "</td><td>" << f3(m.before_mean) << "</td><td>"
                   << f3(m.during_mean) << "</td><td>" << f3(m.change) << "</td><td>"
                   << (std::isfinite(m.relative) ? f3(100 * m.relative, "%.1f") + " %" : f3(m.relative))
-                  << "</td><td>" << f3(m.z, "%.2f") << "</td></tr>\n";
+                  << "</td><td>" << f3(m.z, "%.2f") << "</td><td>" << f3(m.onset_before_mean) << "</td><td>"
+                  << f3(m.onset_after_mean) << "</td><td>" << f3(m.onset_z, "%.2f") << "</td><td>"
+                  << (m.moved ? std::to_string(static_cast<long long>(x.onset) + *m.moved) : "&ndash;")
+                  << "</td></tr>\n";
             h << "</table>\n";
         }
         h << "<p>Replay this window:</p><pre>" << esc(x.pipeline) << "</pre>\n";

@@ -62,12 +62,19 @@ std::string diagnosis_json(const RunData& run, const Diagnosis& d, const Config&
                      {"k", c.spike_k},
                      {"rel_floor", c.spike_rel_floor},
                      {"abs_floor", c.spike_abs_floor}}},
-                   {"max_lag", c.max_lag}};
+                   {"max_lag", c.max_lag},
+                   {"onset",
+                    {{"before", c.onset_before},
+                     {"after", c.onset_after},
+                     {"threshold", c.onset_threshold},
+                     {"spread_floor", c.onset_spread_floor}}}};
     j["warnings"] = run.warnings;
     for (const auto& x : w.warnings)
         j["warnings"].push_back(x);
     j["fault"] = run.fault.empty() ? ordered_json(nullptr) : ordered_json(run.fault);
     j["primary_error"] = d.primary_error.empty() ? ordered_json(nullptr) : ordered_json(d.primary_error);
+    j["headline"] = d.headline;
+    j["correlation_headline"] = d.correlation_headline;
 
     ordered_json fois = ordered_json::array();
     for (const FrameOfInterest& f : d.frames)
@@ -92,7 +99,22 @@ std::string diagnosis_json(const RunData& run, const Diagnosis& d, const Config&
                                {"change", number(m.change)},
                                {"relative", number(m.relative)},
                                {"z", number(m.z)},
-                               {"before_z", number(m.before_z)}});
+                               {"before_z", number(m.before_z)},
+                               {"onset_before_mean", number(m.onset_before_mean)},
+                               {"onset_after_mean", number(m.onset_after_mean)},
+                               {"onset_spread", number(m.onset_spread)},
+                               {"onset_z", number(m.onset_z)},
+                               {"moved", optional(m.moved)},
+                               {"suspect_target", m.suspect_target}});
+        ordered_json causes = ordered_json::array(), suspects = ordered_json::array();
+        for (const Suspect& s : x.suspects)
+            suspects.push_back({{"kind", s.kind}, {"description", s.description}, {"first_frame", s.first}});
+        for (const Cause& c : x.causes)
+            causes.push_back({{"kind", c.kind},
+                              {"name", c.name},
+                              {"frame", c.frame},
+                              {"onset_z", number(c.onset_z)},
+                              {"text", c.text}});
         for (const ThumbFile& t : w.thumbs)
             if (t.window == i)
                 thumbs.push_back({{"frame", t.frame}, {"path", t.path}, {"failure_point", t.failure_point}});
@@ -108,6 +130,12 @@ std::string diagnosis_json(const RunData& run, const Diagnosis& d, const Config&
                            {"frames_of_interest", frames},
                            {"events", events},
                            {"perturbations", x.perturbations},
+                           {"onset_frame", x.onset},
+                           {"lost_first", optional(x.lost_first)},
+                           {"lost_last", optional(x.lost_last)},
+                           {"headline", x.headline},
+                           {"suspects", suspects},
+                           {"causes", causes},
                            {"metrics", changes},
                            {"restart", {{"replay", x.replay}, {"pipeline", x.pipeline}}},
                            {"thumbnails", thumbs}});

@@ -59,6 +59,7 @@ std::vector<Window> make_windows(const RunData& run, const std::vector<FrameOfIn
         for (const EventData& e : run.events)
             if (e.frame >= w.first && e.frame <= w.last) w.events.push_back(e);
         w.changes = metric_changes(run, windows, w, c.window);
+        onset_changes(run, w, c);
         restart_commands(run, w);
     }
     std::stable_sort(windows.begin(), windows.end(),

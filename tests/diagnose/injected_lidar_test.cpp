@@ -10,7 +10,7 @@ using namespace slamfuse::test;
 
 TEST_CASE("diagnose: LiDAR point dropout in frames 70-110 makes ndt fail there; point count ranks first") {
     const InjectedRun injected(
-        "--sensors lidar --frames 140 --trajectory figure-eight --seed 1",
+        "synthetic --sensors lidar --frames 140 --trajectory figure-eight --seed 1",
         R"({"schema": "slamfuse.fuzz/1", "seed": 5, "rules": [{"name": "dropout", "kinds": ["lidar"],
               "frames": {"ranges": [[70, 110]]}, "perturb": [{"kind": "dropout", "probability": 0.97}]}]})",
         "ndt");

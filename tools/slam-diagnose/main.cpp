@@ -21,9 +21,8 @@ void print_summary(const diagnose::RunData& run, const diagnose::Diagnosis& d, c
                     static_cast<unsigned long long>(w.first), static_cast<unsigned long long>(w.last),
                     w.score, w.frames.front().reasons.front().kind.c_str(), w.replay.c_str());
     }
-    if (!d.ranked_inputs.empty())
-        std::printf("most correlated with %s: %s\n", d.primary_error.c_str(),
-                    d.ranked_inputs.front().c_str());
+    if (!d.headline.empty()) std::printf("%s\n", d.headline.c_str());
+    if (!d.correlation_headline.empty()) std::printf("%s\n", d.correlation_headline.c_str());
     std::printf("report: %s/report.html\n", dir.c_str());
 }
 
@@ -105,7 +104,7 @@ int main(int argc, char** argv) {
         print_summary(run, d, dir);
         if (!run.fault.empty())
             throw Failure("input stream: " + run.fault + " (the diagnosis covers the frames before it)",
-                               kCorrupt);
+                          kCorrupt);
         if (run.frames.empty())
             throw Failure("the input holds no frames to diagnose (the report says what is missing)");
         return kOk;
