@@ -40,7 +40,7 @@ TEST_CASE("diagnose --error chooses the error the input metrics are ranked again
     CHECK(bad.run.err.find("--error") != std::string::npos);
 }
 
-TEST_CASE("diagnose stream: one window covers the darkened, lost frames; brightness correlates most") {
+TEST_CASE("diagnose stream: one window covers the darkened, lost frames, brightness correlates most") {
     const Diagnosed d;
     INFO(d.run.err);
     REQUIRE(d.run.exit_code == 0);

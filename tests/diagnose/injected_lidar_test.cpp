@@ -8,7 +8,7 @@
 
 using namespace slamfuse::test;
 
-TEST_CASE("diagnose: LiDAR point dropout in frames 70-110 makes ndt fail there; point count ranks first") {
+TEST_CASE("diagnose: LiDAR point dropout in frames 70-110 makes ndt fail there, point count ranks first") {
     const InjectedRun injected(
         "synthetic --sensors lidar --frames 140 --trajectory figure-eight --seed 1",
         R"({"schema": "slamfuse.fuzz/1", "seed": 5, "rules": [{"name": "dropout", "kinds": ["lidar"],

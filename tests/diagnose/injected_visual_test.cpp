@@ -9,7 +9,7 @@
 
 using namespace slamfuse::test;
 
-TEST_CASE("diagnose: darkened frames 50-70 make orb lose track there; brightness ranks first") {
+TEST_CASE("diagnose: darkened frames 50-70 make orb lose track there, brightness ranks first") {
     const InjectedRun injected(
         "synthetic --sensors rgbd --frames 120 --speed 1 --rate 30 --size 10 --seed 1",
         R"({"schema": "slamfuse.fuzz/1", "rules": [{"name": "dark", "kinds": ["camera"],
