@@ -109,12 +109,12 @@ std::string diagnosis_json(const RunData& run, const Diagnosis& d, const Config&
         ordered_json causes = ordered_json::array(), suspects = ordered_json::array();
         for (const Suspect& s : x.suspects)
             suspects.push_back({{"kind", s.kind}, {"description", s.description}, {"first_frame", s.first}});
-        for (const Cause& c : x.causes)
-            causes.push_back({{"kind", c.kind},
-                              {"name", c.name},
-                              {"frame", c.frame},
-                              {"onset_z", number(c.onset_z)},
-                              {"text", c.text}});
+        for (const Cause& cause : x.causes)
+            causes.push_back({{"kind", cause.kind},
+                              {"name", cause.name},
+                              {"frame", cause.frame},
+                              {"onset_z", number(cause.onset_z)},
+                              {"text", cause.text}});
         for (const ThumbFile& t : w.thumbs)
             if (t.window == i)
                 thumbs.push_back({{"frame", t.frame}, {"path", t.path}, {"failure_point", t.failure_point}});
