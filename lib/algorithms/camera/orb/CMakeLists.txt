@@ -5,6 +5,7 @@ find_package(Ceres REQUIRED)
 set(ORB_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 target_sources(slam_algorithms PRIVATE
   ${ORB_DIR}/camera.cpp ${ORB_DIR}/frame.cpp ${ORB_DIR}/map.cpp ${ORB_DIR}/matching.cpp
-  ${ORB_DIR}/pose.cpp ${ORB_DIR}/bundle.cpp ${ORB_DIR}/two_view.cpp ${ORB_DIR}/odometry.cpp ${ORB_DIR}/orb.cpp)
+  ${ORB_DIR}/pose.cpp ${ORB_DIR}/bundle.cpp ${ORB_DIR}/two_view.cpp ${ORB_DIR}/vocabulary.cpp ${ORB_DIR}/places.cpp
+  ${ORB_DIR}/odometry.cpp ${ORB_DIR}/orb.cpp)
 target_link_libraries(slam_algorithms PUBLIC slam_geometry Eigen3::Eigen
   opencv_core opencv_imgproc opencv_features2d opencv_calib3d Ceres::ceres)

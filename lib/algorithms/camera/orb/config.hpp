@@ -20,8 +20,8 @@ struct OrbConfig {
     double search_radius = 15; // pixels around a map point's predicted projection
     double ransac_px = 3.0;    // PnP RANSAC inlier threshold at level 0
     int min_inliers = 20;      // fewer PnP inliers: tracking lost
-    int reloc_inliers = 30;    // inliers needed to relocalise against a keyframe
-    int reloc_keyframes = 40;  // most recent keyframes tried when relocalising
+    int reloc_inliers = 50;    // inliers needed to relocalise against a keyframe
+    int reloc_candidates = 5;  // keyframes tried when relocalising: the best place-recognition scores
     // Keyframes and local map.
     double keyframe_ratio = 0.75; // new keyframe when tracked points < ratio * points of the reference
     int keyframe_interval = 30;   // frames; a keyframe at least this often

@@ -8,11 +8,12 @@ int Keyframe::tracked() const {
     return static_cast<int>(std::count_if(point.begin(), point.end(), [](int p) { return p >= 0; }));
 }
 
-std::vector<int> Map::local_points(int n) const {
+std::vector<int> Map::local_points(int n, int last) const {
     std::vector<char> taken(points.size(), 0);
     std::vector<int> out;
-    const int first = std::max(0, static_cast<int>(keyframes.size()) - n);
-    for (int k = static_cast<int>(keyframes.size()) - 1; k >= first; --k)
+    if (last < 0) last = static_cast<int>(keyframes.size()) - 1;
+    const int first = std::max(0, last + 1 - n);
+    for (int k = last; k >= first; --k)
         for (int p : keyframes[static_cast<std::size_t>(k)].point)
             if (p >= 0 && !taken[static_cast<std::size_t>(p)] && !points[static_cast<std::size_t>(p)].bad) {
                 taken[static_cast<std::size_t>(p)] = 1;

@@ -25,8 +25,9 @@ struct Keyframe {
 struct Map {
     std::vector<MapPoint> points;
     std::vector<Keyframe> keyframes;
-    /// Indices of the good points seen by the last `n` keyframes, without repeats.
-    std::vector<int> local_points(int n) const;
+    /// Indices of the good points seen by the `n` keyframes up to `last` (default the newest), without
+    /// repeats.
+    std::vector<int> local_points(int n, int last = -1) const;
 };
 
 } // namespace slamfuse::algorithms::orb

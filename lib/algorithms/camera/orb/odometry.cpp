@@ -171,34 +171,65 @@ TrackResult Odometry::track_local(Frame& frame) {
 }
 
 TrackResult Odometry::relocalise(Frame& frame) {
-    const int n = static_cast<int>(map_.keyframes.size());
-    for (int k = n - 1; k >= std::max(0, n - config_.reloc_keyframes); --k) {
-        const Keyframe& kf = map_.keyframes[static_cast<std::size_t>(k)];
-        cv::Mat train;
-        std::vector<int> point;
-        for (std::size_t i = 0; i < kf.point.size(); ++i)
-            if (kf.point[i] >= 0 && !map_.points[static_cast<std::size_t>(kf.point[i])].bad) {
-                train.push_back(kf.descriptors.row(static_cast<int>(i)));
-                point.push_back(kf.point[i]);
-            }
-        std::vector<Match> matches =
-            match_brute_force(frame.descriptors, train, config_.match_distance, config_.match_ratio);
-        if (static_cast<int>(matches.size()) < config_.reloc_inliers) continue;
-        for (Match& m : matches)
-            m.point = point[static_cast<std::size_t>(m.point)];
-        const Correspondences c = gather(map_, frame, matches, sigma_);
-        const auto e = estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px,
-                                     config_.reloc_inliers, T_last_);
-        if (!e) continue;
+    std::vector<cv::Mat> keyframes;
+    keyframes.reserve(map_.keyframes.size());
+    for (const Keyframe& kf : map_.keyframes)
+        keyframes.push_back(kf.descriptors);
+    places_.update(keyframes);
+    for (const Place& place : places_.query(frame.descriptors, config_.reloc_candidates)) {
+        const auto found = pose_against_keyframe(frame, place.keyframe);
+        if (!found) continue;
         state_ = State::Tracking;
-        velocity_ = Eigen::Isometry3d::Identity();
+        T_last_ = found->first.T_cw; // and so no velocity
         TrackResult r;
         r.events.push_back(
-            event(stream::EventKind::Relocalised,
-                  "against keyframe " + std::to_string(k) + ", " + std::to_string(e->inliers) + " inliers"));
-        return accept(frame, e->T_cw, inlier_pairs(matches, e->inlier), std::move(r));
+            event(stream::EventKind::Relocalised, "against keyframe " + std::to_string(place.keyframe) +
+                                                      " (place score " + std::to_string(place.score) + "), " +
+                                                      std::to_string(found->first.inliers) + " inliers"));
+        return accept(frame, found->first.T_cw, found->second, std::move(r));
     }
     return lose("relocalisation failed");
+}
+
+std::optional<std::pair<PoseEstimate, std::vector<std::pair<int, int>>>>
+Odometry::pose_against_keyframe(const Frame& frame, int keyframe) const {
+    const Keyframe& kf = map_.keyframes[static_cast<std::size_t>(keyframe)];
+    cv::Mat train;
+    std::vector<int> point;
+    for (std::size_t i = 0; i < kf.point.size(); ++i)
+        if (kf.point[i] >= 0 && !map_.points[static_cast<std::size_t>(kf.point[i])].bad) {
+            train.push_back(kf.descriptors.row(static_cast<int>(i)));
+            point.push_back(kf.point[i]);
+        }
+    std::vector<Match> matches =
+        match_brute_force(frame.descriptors, train, config_.match_distance, config_.match_ratio);
+    for (Match& m : matches)
+        m.point = point[static_cast<std::size_t>(m.point)];
+    // A candidate needs only a few RANSAC inliers here (10, as ORB-SLAM's PnP solver): the descriptor
+    // matches of a frame seen from elsewhere are few and mostly wrong; the passes by projection below
+    // gather the matches, and reloc_inliers decides.
+    constexpr int kCandidateInliers = 10;
+    const Correspondences c = gather(map_, frame, matches, sigma_);
+    auto e = estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px, kCandidateInliers);
+    if (!e) return std::nullopt;
+    // More matches by projection from that pose, twice (the second from the better pose, at half the
+    // radius): the points of the keyframes around the candidate.
+    const int last =
+        std::min(static_cast<int>(map_.keyframes.size()) - 1, keyframe + config_.local_keyframes / 2);
+    const std::vector<int> local = map_.local_points(config_.local_keyframes, last);
+    std::vector<std::pair<int, int>> inliers;
+    for (const double radius : {config_.search_radius, config_.search_radius / 2}) {
+        const std::vector<Match> more =
+            match_by_projection(map_, local, frame, camera_, e->T_cw, radius, config_.match_distance, sigma_);
+        const Correspondences c2 = gather(map_, frame, more, sigma_);
+        auto e2 = estimate_pose(c2.world, c2.pixel, c2.sigma, camera_, config_.ransac_px, kCandidateInliers,
+                                e->T_cw);
+        if (!e2 || e2->inliers < static_cast<int>(inliers.size())) break;
+        inliers = inlier_pairs(more, e2->inlier);
+        e = std::move(e2);
+    }
+    if (static_cast<int>(inliers.size()) < config_.reloc_inliers) return std::nullopt;
+    return std::make_pair(std::move(*e), std::move(inliers));
 }
 
 TrackResult Odometry::accept(Frame& frame, const Eigen::Isometry3d& T_cw,

@@ -2,11 +2,14 @@
 // The tracker: each frame's pose by PnP + RANSAC against the local map (the points of the last few
 // keyframes, matched by projection from a constant-velocity prediction), keyframes when too few of the
 // reference keyframe's points are still tracked, a sliding-window bundle adjustment at each keyframe,
-// and, once lost, relocalisation by matching the frame against recent keyframes.
+// and, once lost, relocalisation: the keyframes most like the frame by place recognition (places.hpp),
+// each tried by descriptor matching and PnP, as ORB-SLAM relocalises.
 #include "algorithms/camera/orb/bundle.hpp"
 #include "algorithms/camera/orb/config.hpp"
 #include "algorithms/camera/orb/frame.hpp"
 #include "algorithms/camera/orb/map.hpp"
+#include "algorithms/camera/orb/places.hpp"
+#include "algorithms/camera/orb/pose.hpp"
 #include "stream/records.hpp"
 
 #include <optional>
@@ -34,6 +37,10 @@ class Odometry {
     TrackResult initialise_mono(Frame& frame);
     TrackResult track_local(Frame& frame);
     TrackResult relocalise(Frame& frame);
+    /// The frame's pose against one keyframe's map points: descriptor matches (ratio test), PnP + RANSAC,
+    /// then matches by projection from that pose and PnP again; with its inlier (point, keypoint) pairs.
+    std::optional<std::pair<PoseEstimate, std::vector<std::pair<int, int>>>>
+    pose_against_keyframe(const Frame& frame, int keyframe) const;
     /// Accepts T_cw for the frame with its inlier (point, keypoint) matches; may add a keyframe.
     TrackResult accept(Frame& frame, const Eigen::Isometry3d& T_cw,
                        const std::vector<std::pair<int, int>>& inliers, TrackResult result);
@@ -49,6 +56,7 @@ class Odometry {
     State state_ = State::Uninitialised;
     bool reported_uninitialised_ = false;
     Map map_;
+    PlaceDatabase places_;
     Eigen::Isometry3d T_last_ = Eigen::Isometry3d::Identity(); // T_cw of the last tracked frame
     Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();
     int since_keyframe_ = 0;

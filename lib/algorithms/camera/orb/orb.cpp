@@ -1,10 +1,10 @@
 // orb: sparse ORB-feature visual odometry with a local map (odometry.hpp), RGB-D, stereo or monocular by
 // the sensors in the stream. This file turns records into frames and poses into T_world_body.
+#include "algorithm/registry.hpp"
 #include "algorithms/camera/orb/camera.hpp"
 #include "algorithms/camera/orb/odometry.hpp"
 #include "errors/errors.hpp"
 #include "geometry/se3.hpp"
-#include "algorithm/registry.hpp"
 #include "stream/opencv.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -176,7 +176,8 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<OrbConfig>(
     "orb",
     "sparse ORB visual odometry with a local map, PnP + RANSAC, keyframes, windowed bundle adjustment "
     "(Ceres), "
-    "relocalisation; RGB-D, stereo or monocular",
+    "relocalisation by place recognition (a bag-of-words vocabulary of its keyframes); RGB-D, stereo or "
+    "monocular",
     {{stream::SensorKind::Camera, true, "a pinhole camera (mono8, mono16, rgb8 or bgr8)"},
      {stream::SensorKind::Depth, false, "a depth image registered to the camera (RGB-D mode)"},
      {stream::SensorKind::StereoPair, false, "a stereo pair of two cameras (stereo mode)"}},
@@ -200,7 +201,9 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<OrbConfig>(
                 "PnP RANSAC inlier threshold, pixels at level 0")
         .integer("min_inliers", &OrbConfig::min_inliers, at_least(6), "fewer PnP inliers: tracking lost")
         .integer("reloc_inliers", &OrbConfig::reloc_inliers, at_least(6),
-                 "inliers needed to relocalise against a keyframe")
+                 "PnP inliers needed to relocalise against a keyframe (after the matches by projection)")
+        .integer("reloc_candidates", &OrbConfig::reloc_candidates, at_least(1),
+                 "keyframes tried when relocalising, those of the best place-recognition scores")
         .number("keyframe_ratio", &OrbConfig::keyframe_ratio, algorithm::above_up_to(0, 1),
                 "new keyframe when fewer than this share of the reference keyframe's points are tracked")
         .integer("keyframe_interval", &OrbConfig::keyframe_interval, at_least(1),

@@ -1,0 +1,90 @@
+// orb's place recognition (vocabulary.cpp, places.cpp): the tf-idf score by hand, and on real TUM fr3/teddy
+// images, a query frame ranks first the keyframe taken a few frames earlier (the same place) among
+// keyframes spread over the whole 1.9 m path.
+#include "support.hpp"
+
+#include "algorithms/camera/orb/frame.hpp"
+#include "algorithms/camera/orb/places.hpp"
+
+#include <doctest/doctest.h>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+using namespace slamfuse::algorithms::orb;
+
+namespace {
+
+/// The colour images of the teddy slice, in rgb.txt's order, as gray.
+std::vector<std::string> teddy_images() {
+    const std::string dir = slamfuse::test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/";
+    std::ifstream in(dir + "rgb.txt");
+    std::vector<std::string> files;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        std::string stamp, file;
+        fields >> stamp >> file;
+        files.push_back(dir + file);
+    }
+    return files;
+}
+
+cv::Mat descriptors_of(const Extractor& extractor, const std::string& file) {
+    const cv::Mat gray = cv::imread(file, cv::IMREAD_GRAYSCALE);
+    REQUIRE_FALSE(gray.empty());
+    return extractor.extract(gray).descriptors;
+}
+
+} // namespace
+
+TEST_CASE("bow_score is the sum of the smaller weights of the common words") {
+    // a = {1: 0.5, 2: 0.3, 4: 0.2}, b = {2: 0.6, 3: 0.1, 4: 0.3}: min(0.3, 0.6) + min(0.2, 0.3) = 0.5,
+    // which is 1 - |a - b|_1 / 2 = 1 - (0.5 + 0.3 + 0.1 + 0.1) / 2.
+    const BowVector a{{1, 0.5}, {2, 0.3}, {4, 0.2}}, b{{2, 0.6}, {3, 0.1}, {4, 0.3}};
+    CHECK(bow_score(a, b) == doctest::Approx(0.5));
+    CHECK(bow_score(a, a) == doctest::Approx(1.0));
+    CHECK(bow_score(a, {{3, 1.0}}) == 0);
+}
+
+TEST_CASE("a vocabulary's vector is L1-normalised and a word in every document weighs nothing") {
+    // Two documents of two descriptors: all-zero bits in both, all-one bits only in the second.
+    cv::Mat zeros = cv::Mat::zeros(2, 32, CV_8U), ones(2, 32, CV_8U, cv::Scalar(255));
+    cv::Mat second;
+    cv::vconcat(zeros.row(0), ones.row(0), second);
+    const Vocabulary v = Vocabulary::train({zeros, second}, {2, 1, 10, 1000});
+    REQUIRE(v.words() == 2);
+    CHECK(v.word(zeros.ptr<std::uint8_t>(0)) != v.word(ones.ptr<std::uint8_t>(0)));
+    // idf(zeros word) = ln(2/2) = 0, idf(ones word) = ln(2/1): the second document is the ones word alone.
+    const BowVector bow = v.transform(second);
+    REQUIRE(bow.size() == 1);
+    CHECK(bow.begin()->first == v.word(ones.ptr<std::uint8_t>(0)));
+    CHECK(bow.begin()->second == doctest::Approx(1.0));
+    CHECK(v.transform(zeros).empty());
+}
+
+TEST_CASE("place recognition on teddy: a frame ranks the keyframe of its place first") {
+    const std::vector<std::string> images = teddy_images();
+    REQUIRE(images.size() == 160);
+    OrbConfig config;
+    const Extractor extractor(config);
+    // Keyframes every 15 frames over the slice (frames 0, 15, ..., 150; the camera moves about 0.18 m
+    // between two of them); the database trained on them alone.
+    std::vector<cv::Mat> keyframes;
+    for (std::size_t f = 0; f < images.size(); f += 15)
+        keyframes.push_back(descriptors_of(extractor, images[f]));
+    PlaceDatabase places;
+    places.update(keyframes);
+    REQUIRE(places.size() == static_cast<int>(keyframes.size()));
+    CHECK(places.vocabulary().words() > 100);
+    for (std::size_t k = 0; k < keyframes.size(); ++k) {
+        // Three frames after keyframe k: the same place, not an image the database holds.
+        const std::size_t f = 15 * k + 3;
+        if (f >= images.size()) break;
+        CAPTURE(f);
+        const std::vector<Place> ranked = places.query(descriptors_of(extractor, images[f]), 3);
+        REQUIRE(ranked.size() == 3);
+        CHECK(ranked[0].keyframe == static_cast<int>(k));
+        CHECK(ranked[0].score > ranked[1].score);
+    }
+}
