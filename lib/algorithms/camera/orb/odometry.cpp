@@ -176,7 +176,9 @@ TrackResult Odometry::relocalise(Frame& frame) {
     for (const Keyframe& kf : map_.keyframes)
         keyframes.push_back(kf.descriptors);
     places_.update(keyframes);
-    for (const Place& place : places_.query(frame.descriptors, config_.reloc_candidates)) {
+    const std::vector<Place> places = places_.query(frame.descriptors, config_.reloc_candidates);
+    for (const Place& place : places) {
+        if (place.score < 0.75 * places.front().score) break; // as ORB-SLAM: only those near the best
         const auto found = pose_against_keyframe(frame, place.keyframe);
         if (!found) continue;
         state_ = State::Tracking;
@@ -203,12 +205,13 @@ Odometry::pose_against_keyframe(const Frame& frame, int keyframe) const {
         }
     std::vector<Match> matches =
         match_brute_force(frame.descriptors, train, config_.match_distance, config_.match_ratio);
+    // A candidate needs 15 matches to be tried and then only a few RANSAC inliers (10), as in ORB-SLAM:
+    // the descriptor matches of a frame seen from elsewhere are few and mostly wrong; the passes by
+    // projection below gather the matches, and reloc_inliers decides.
+    constexpr int kCandidateMatches = 15, kCandidateInliers = 10;
+    if (static_cast<int>(matches.size()) < kCandidateMatches) return std::nullopt;
     for (Match& m : matches)
         m.point = point[static_cast<std::size_t>(m.point)];
-    // A candidate needs only a few RANSAC inliers here (10, as ORB-SLAM's PnP solver): the descriptor
-    // matches of a frame seen from elsewhere are few and mostly wrong; the passes by projection below
-    // gather the matches, and reloc_inliers decides.
-    constexpr int kCandidateInliers = 10;
     const Correspondences c = gather(map_, frame, matches, sigma_);
     auto e = estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px, kCandidateInliers);
     if (!e) return std::nullopt;
