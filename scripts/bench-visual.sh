@@ -3,8 +3,40 @@
 # from slam-run's per-frame compute time, and the response to brightness shifts and box blur (slam-fuzz)
 # on TUM fr3/teddy. The baseline, measured in the same run, is orb without its bundle adjustment
 # (ba_window=0): accuracy and speed are also given as ratios to it.
+# Then the dark-window case of issue 22 (teddy, frames 60-89 darkened by -250; RGB-D): frames posed, the
+# lost and relocalised events, and the per-frame time of lost frames against tracked frames of the same
+# run (scripts/bench_lost_frames.py), over BENCH_REPEATS runs (default 3); keys "dark_window" and
+# "noise_window" (the same frames under heavy noise instead).
 # Usage: scripts/bench-visual.sh BUILD_DIR  -> bench/results/visual.json and a table on stdout.
+# BENCH_VISUAL_ONLY=dark-window runs only that part (merged into an existing visual.json).
 . "$(dirname "$0")/bench-common.sh"
+mkdir -p "$root/bench/results"
+
+dark_window() {
+    [ -f "$tmp/teddy.slam" ] || "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" > "$tmp/teddy.slam" 2> /dev/null
+    # dark_window: frames 60-89 black (no ORB feature: lost frames only extract); noise_window: the same
+    # frames under Gaussian noise of sd 120 (features everywhere, none of the scene's: every lost frame
+    # tries its relocalisation candidates and fails).
+    local name perturb
+    for name in dark_window noise_window; do
+        perturb='{"kind": "brightness", "delta": -250}'
+        [ $name = noise_window ] && perturb='{"kind": "noise", "stddev": 120}'
+        echo "{\"schema\": \"slamfuse.fuzz/1\", \"seed\": 1, \"rules\": [{\"kinds\": [\"camera\"],
+               \"frames\": {\"ranges\": [[60, 89]]}, \"perturb\": [$perturb]}]}" > "$tmp/$name.json"
+        "$bin/slam-fuzz" -c "$tmp/$name.json" < "$tmp/teddy.slam" > "$tmp/$name.slam"
+        local outs=()
+        for i in $(seq "${BENCH_REPEATS:-3}"); do
+            $cores "$bin/slam-run" orb --param mode=rgbd < "$tmp/$name.slam" > "$tmp/${name}_$i.slam"
+            outs+=("$tmp/${name}_$i.slam")
+        done
+        python3 "$root/scripts/bench_lost_frames.py" "$root/bench/results/visual.json" $name "${outs[@]}"
+        rm -f "$tmp/$name.slam" "${outs[@]}"
+    done
+}
+if [ "${BENCH_VISUAL_ONLY:-}" = dark-window ]; then
+    dark_window
+    exit 0
+fi
 
 "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" > "$tmp/teddy.slam" 2> /dev/null
 v101="$data/euroc/V1_01_easy"
@@ -49,7 +81,6 @@ for k in 5 9 15; do
     rm "$tmp/teddy_k$k.slam"
 done
 
-mkdir -p "$root/bench/results"
 python3 - "$tmp" "$root/bench/results/visual.json" <<'PY'
 import json, os, sys
 tmp, out = sys.argv[1], sys.argv[2]
@@ -103,3 +134,4 @@ for name, r in list(runs.items()) + list(response.items()):
           f" {f(r.get('max_from_start_m'), '7.4f')} {f(r.get('drift_pct'), '7.2f')} {f(r.get('fps'), '6.1f')}"
           f" {r.get('lost', '-'):>4} {r.get('keyframes', '-'):>4}")
 PY
+dark_window
