@@ -135,8 +135,8 @@ ParamValues resolve_params(const std::vector<ParamSpec>& specs, const ParamValue
     for (const ParamSpec& spec : specs)
         values[spec.name] = spec.default_value;
     for (const auto& [key, value] : given) {
-        const auto spec =
-            std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+        const auto spec = std::find_if(specs.begin(), specs.end(),
+                                       [&name = key](const ParamSpec& s) { return s.name == name; });
         if (spec == specs.end()) {
             std::vector<std::string> declared;
             for (const ParamSpec& s : specs)

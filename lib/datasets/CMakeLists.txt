@@ -5,11 +5,17 @@ find_package(yaml-cpp REQUIRED) # calibration files (scripts/packages/convert.tx
 if(NOT TARGET slam_bag)
   add_subdirectory(${CMAKE_SOURCE_DIR}/lib/bag ${CMAKE_BINARY_DIR}/lib/bag)
 endif()
+# The parsers of the datasets' text and calibration files (stamps, index and IMU files, sensor.yaml,
+# Kalibr camchains, KITTI calibration text) and the sensor descriptions they make: no OpenCV and no bags, so the libFuzzer targets
+# on them (fuzz/) build without either.
+add_library(slam_dataset_files STATIC
+  common/files.cpp common/text.cpp common/stamps.cpp common/timed_files.cpp common/matrices.cpp
+  common/sensors.cpp common/yaml_file.cpp common/calibration_yaml.cpp readers/kitti/calib.cpp)
+target_link_libraries(slam_dataset_files PUBLIC slam_stream slam_geometry Eigen3::Eigen PRIVATE yaml-cpp)
 add_library(slam_datasets STATIC
-  common/files.cpp common/text.cpp common/stamps.cpp common/frame_timing.cpp common/timed_files.cpp
-  common/matrices.cpp common/sensors.cpp common/output.cpp common/image_file.cpp common/yaml_file.cpp
+  common/frame_timing.cpp common/output.cpp common/image_file.cpp
   common/pcd.cpp common/stereo_frames.cpp common/timed_frames.cpp
-  readers/kitti/calib.cpp readers/kitti/oxts.cpp readers/kitti/velodyne.cpp readers/kitti/sequence.cpp
+  readers/kitti/oxts.cpp readers/kitti/velodyne.cpp readers/kitti/sequence.cpp
   readers/kitti/raw.cpp readers/kitti/odometry.cpp readers/kitti/kitti.cpp
   readers/tum/camera.cpp readers/tum/tum.cpp readers/euroc.cpp readers/uzh_fpv.cpp
   readers/rosbag/presets.cpp readers/rosbag/topics.cpp readers/rosbag/calibration.cpp readers/rosbag/rosbag.cpp
@@ -17,4 +23,4 @@ add_library(slam_datasets STATIC
   synthetic/trajectory.cpp synthetic/scene.cpp synthetic/render.cpp synthetic/imu.cpp synthetic/generator.cpp
   export/export.cpp
  )
-target_link_libraries(slam_datasets PUBLIC slam_stream slam_geometry Eigen3::Eigen PRIVATE slam_bag yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)
+target_link_libraries(slam_datasets PUBLIC slam_dataset_files slam_stream slam_geometry Eigen3::Eigen PRIVATE slam_bag opencv_core opencv_imgcodecs opencv_imgproc)

@@ -50,6 +50,10 @@ struct ImuSamples {
     std::vector<std::int64_t> stamps;
     bool empty() const { return samples.empty(); }
 };
+/// EuRoC imu0/data.csv: `ns wx wy wz ax ay az`.
+inline constexpr ImuColumns kEurocImuColumns{7, 0, 1, parse_int_ns, "7 columns (timestamp, w xyz, a xyz)"};
+/// UZH-FPV imu.txt: `id seconds wx wy wz ax ay az`.
+inline constexpr ImuColumns kUzhFpvImuColumns{8, 1, 2, parse_seconds_ns, "'id timestamp wx wy wz ax ay az'"};
 ImuSamples read_imu_file(const std::string& path, const ImuColumns& layout);
 
 /// A trajectory file through lib/geometry, its errors as DatasetError.

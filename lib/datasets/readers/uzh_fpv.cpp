@@ -1,13 +1,12 @@
 #include "datasets/readers/uzh_fpv.hpp"
 
+#include "datasets/common/calibration_yaml.hpp"
 #include "datasets/common/image_file.hpp"
-#include "datasets/common/matrices.hpp"
 #include "datasets/common/output.hpp"
 #include "datasets/common/sensors.hpp"
 #include "datasets/common/stereo_frames.hpp"
 #include "datasets/common/timed_files.hpp"
 #include "datasets/common/yaml_file.hpp"
-#include "geometry/se3.hpp"
 #include "geometry/trajectory_io.hpp"
 
 #include <filesystem>
@@ -60,29 +59,11 @@ std::string find_calibration(const UzhFpvOptions& o) {
     return path;
 }
 
-/// Camera `cam` (cam0, cam1) of the Kalibr camchain: intrinsics, distortion, T_body_cam = T_cam_imu^-1.
-/// Without a camchain, only the images' shape.
+/// Camera `cam` (cam0, cam1) of the Kalibr camchain; without one, only the images' shape.
 stream::SensorInfo camera_info(const YamlFile* calib, const std::string& cam, std::uint16_t id,
                                const ImageShape& shape) {
     if (!calib) return camera_sensor({.id = id, .name = cam, .shape = shape});
-    const auto k = calib->numbers(cam + ".intrinsics");
-    if (k.size() != 4)
-        throw DatasetError(calib->path() + ": '" + cam + ".intrinsics' is not [fu, fv, cu, cv]");
-    const std::string distortion_model = calib->text(cam + ".distortion_model");
-    const std::vector<double> distortion = calib->numbers(cam + ".distortion_coeffs");
-    const auto res = calib->numbers(cam + ".resolution");
-    if (res.size() != 2 || res[0] != shape.width || res[1] != shape.height)
-        throw DatasetError(calib->path() + ": '" + cam + ".resolution' does not match the images (" +
-                           std::to_string(shape.width) + "x" + std::to_string(shape.height) + ")");
-    const auto T = calib->numbers(cam + ".T_cam_imu");
-    if (T.size() != 16) throw DatasetError(calib->path() + ": '" + cam + ".T_cam_imu' is not a 4x4 matrix");
-    return camera_sensor({.id = id,
-                          .name = cam,
-                          .shape = shape,
-                          .T_body_sensor = geometry::to_stream(from_rows_3x4(T.data()).inverse()),
-                          .intrinsics = {k[0], k[1], k[2], k[3]},
-                          .distortion_model = distortion_model,
-                          .distortion = distortion});
+    return kalibr_camera_sensor(*calib, cam, id, shape);
 }
 
 UzhPlan plan(const UzhFpvOptions& o, ConvertReport& report) {
@@ -96,7 +77,7 @@ UzhPlan plan(const UzhFpvOptions& o, ConvertReport& report) {
         require_same_stamps(p.left, "left_images.txt", p.right, join(o.path, "right_images.txt"));
     }
     if (const std::string imu = join(o.path, "imu.txt"); is_file(imu))
-        p.imu = read_imu_file(imu, {8, 1, 2, parse_seconds_ns, "'id timestamp wx wy wz ax ay az'"});
+        p.imu = read_imu_file(imu, kUzhFpvImuColumns);
     else
         report.warnings.push_back(imu + ": missing; no IMU");
 
