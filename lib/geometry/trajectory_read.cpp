@@ -1,5 +1,6 @@
 #include "geometry/trajectory_io.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -149,7 +150,9 @@ Int128 parse_scaled_wide(std::string_view s) {
         if (first < s.data() + s.size() && *first == '+') ++first;
         const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), e);
         if (ec != std::errc() || ptr != s.data() + s.size()) throw bad();
-        exponent += e;
+        // Beyond +-10^6 only the verdict (out of range, or 0) is left to find; clamped, the sum cannot
+        // overflow (|exponent| is at most the text's length).
+        exponent += std::clamp(e, -1'000'000, 1'000'000);
     } else if (i != s.size()) {
         throw bad();
     }
@@ -248,7 +251,7 @@ Trajectory parse_trajectory(std::string_view text, const std::string& name, cons
             T.matrix().topRows<3>() << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10],
                 v[11];
             const double orth = (T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).norm();
-            if (orth > 1e-2)
+            if (!(orth <= 1e-2)) // also NaN: huge entries overflow R^T R
                 fail(name, number,
                      "the 3x3 part is not a rotation (|R^T R - I| = " + std::to_string(orth) + ")");
         } else {

@@ -106,6 +106,19 @@ TEST_CASE("bad input names the file and line") {
                          TrajectoryError);
 }
 
+TEST_CASE("fuzzing regressions: huge exponents and overflowing rotations are clear errors") {
+    // fuzz_trajectory: an exponent near INT_MAX overflowed the decimal parser's int (UBSan: signed
+    // overflow); it is out of range, and one near INT_MIN is 0.
+    CHECK(error_of("1e2147483647 0 0 0 0 0 0 1\n") ==
+          "t.txt:1: timestamp: number out of range: '1e2147483647'");
+    CHECK_THROWS_WITH_AS(parse_scaled_1e9("1e2147483647"), "number out of range: '1e2147483647'",
+                         std::invalid_argument);
+    CHECK(parse_scaled_1e9("5e-2147483648") == 0);
+    // KITTI entries of 1e200 make R^T R overflow into inf - inf = NaN, which passed "orth > 1e-2".
+    CHECK(error_of("1e200 1e200 0 0 1e200 -1e200 0 0 0 0 1 0\n")
+              .find("t.txt:1: the 3x3 part is not a rotation") == 0);
+}
+
 TEST_CASE("documented fix-ups: duplicates dropped, slightly non-unit quaternions normalised") {
     std::vector<std::string> warnings;
     ReadOptions o;
