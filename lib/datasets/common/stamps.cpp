@@ -1,7 +1,9 @@
 #include "datasets/common/stamps.hpp"
 
+#include "geometry/trajectory_io.hpp"
+
 #include <charconv>
-#include <cmath>
+#include <climits>
 #include <cstdio>
 #include <ctime>
 #include <stdexcept>
@@ -17,48 +19,40 @@ std::int64_t parse_int(std::string_view s, const std::string& whole) {
         throw std::invalid_argument("'" + whole + "' is not a timestamp");
     return v;
 }
-/// Fraction digits to ns: "17474" -> 174740000.
-std::int64_t fraction_ns(std::string_view digits, const std::string& whole) {
-    if (digits.size() > 9) digits = digits.substr(0, 9);
-    std::int64_t v = digits.empty() ? 0 : parse_int(digits, whole);
-    for (std::size_t i = digits.size(); i < 9; ++i)
-        v *= 10;
-    return v;
-}
+constexpr std::int64_t kGiga = 1'000'000'000;
 } // namespace
 
 std::int64_t parse_datetime_ns(const std::string& text) {
+    // Widths bound every field (no int overflow); what follows the seconds is nothing or ".digits".
+    int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0, used = 0;
+    const bool fields = std::sscanf(text.c_str(), "%4d-%2d-%2d %2d:%2d:%2d%n", &year, &month, &day, &hour,
+                                    &minute, &second, &used) == 6;
+    const std::string_view rest = fields ? std::string_view(text).substr(used) : std::string_view();
+    const std::string_view digits = rest.empty() ? rest : rest.substr(1);
+    const bool fraction_ok =
+        rest.empty() || (rest[0] == '.' && !digits.empty() &&
+                         digits.find_first_not_of("0123456789") == std::string_view::npos);
+    if (!fields || !fraction_ok || month < 1 || month > 12 || day < 1 || day > 31 || hour < 0 || hour > 23 ||
+        minute < 0 || minute > 59 || second < 0 || second > 60)
+        throw std::invalid_argument("'" + text + "' is not a date and time (YYYY-MM-DD hh:mm:ss.fraction)");
     std::tm tm{};
-    int sec_int = 0;
-    if (std::sscanf(text.c_str(), "%d-%d-%d %d:%d:%d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
-                    &tm.tm_min, &sec_int) != 6)
-        throw std::invalid_argument("'" + text + "' is not a date and time");
-    tm.tm_year -= 1900;
-    tm.tm_mon -= 1;
-    tm.tm_sec = sec_int;
+    tm.tm_year = year - 1900;
+    tm.tm_mon = month - 1;
+    tm.tm_mday = day;
+    tm.tm_hour = hour;
+    tm.tm_min = minute;
+    tm.tm_sec = second;
     const std::int64_t secs = ::timegm(&tm);
-    const auto dot = text.find('.');
-    const std::int64_t frac =
-        dot == std::string::npos ? 0 : fraction_ns(std::string_view(text).substr(dot + 1), text);
-    return secs * 1'000'000'000 + frac;
+    if (secs >= INT64_MAX / kGiga || secs <= INT64_MIN / kGiga) // ns since 1970 reach the years 1678-2262
+        throw std::invalid_argument("'" + text + "' is out of range (years 1678-2262)");
+    std::int64_t frac = 0; // the first 9 digits: ns
+    for (std::size_t i = 0; i < 9; ++i)
+        frac = frac * 10 + (i < digits.size() ? digits[i] - '0' : 0);
+    return secs * kGiga + frac;
 }
 
 std::int64_t parse_seconds_ns(const std::string& text) {
-    const std::string_view s(text);
-    const auto dot = s.find('.');
-    if (s.find_first_of("eE") != std::string_view::npos) {
-        // Exponent notation (e.g. KITTI times.txt "1.037359e-01"): only microsecond-level precision matters
-        // there.
-        double v = 0;
-        const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (ec != std::errc() || p != s.data() + s.size())
-            throw std::invalid_argument("'" + text + "' is not a time");
-        return static_cast<std::int64_t>(std::llround(v * 1e9));
-    }
-    const bool negative = !s.empty() && s[0] == '-';
-    const std::int64_t whole = dot == 0 ? 0 : parse_int(s.substr(0, dot), text);
-    const std::int64_t frac = dot == std::string_view::npos ? 0 : fraction_ns(s.substr(dot + 1), text);
-    return whole * 1'000'000'000 + (negative ? -frac : frac);
+    return geometry::parse_scaled_1e9(text); // exact decimal (also "1.037359e-01"), range-checked
 }
 
 std::int64_t parse_int_ns(const std::string& text) {

@@ -10,7 +10,8 @@ namespace slamfuse::datasets {
 
 /// "2011-09-26 13:10:51.174740992" (UTC, nanosecond fraction) to ns since the epoch.
 std::int64_t parse_datetime_ns(const std::string& text);
-/// Decimal seconds "1341841873.405959" to integer ns, exactly (no floating-point rounding).
+/// Decimal seconds "1341841873.405959" (or "1.037359e-01") to integer ns, exactly:
+/// geometry::parse_scaled_1e9.
 std::int64_t parse_seconds_ns(const std::string& text);
 /// Integer nanoseconds "1403715274312143104".
 std::int64_t parse_int_ns(const std::string& text);

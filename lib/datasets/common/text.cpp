@@ -1,6 +1,7 @@
 #include "datasets/common/text.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 
 namespace slamfuse::datasets {
@@ -44,7 +45,8 @@ std::vector<double> parse_numbers(const Line& line, const std::string& path) {
     for (const std::string& f : split_fields(line.text)) {
         double v = 0;
         const auto [p, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-        if (ec != std::errc() || p != f.data() + f.size())
+        if (ec != std::errc() || p != f.data() + f.size() ||
+            !std::isfinite(v)) // from_chars reads "nan", "inf"
             throw DatasetError(at(path, line.number) + ": '" + f + "' is not a number");
         out.push_back(v);
     }

@@ -16,7 +16,8 @@ struct Line {
 };
 std::vector<Line> read_lines(const std::string& path);
 
-/// Whitespace- or comma-separated numbers of one line; a field that is no number throws, naming file:line.
+/// Whitespace- or comma-separated numbers of one line; a field that is no finite number throws, naming
+/// file:line.
 std::vector<double> parse_numbers(const Line& line, const std::string& path);
 /// Splits on whitespace and commas.
 std::vector<std::string> split_fields(const std::string& text);

@@ -2,6 +2,7 @@
 
 #include "datasets/common/text.hpp"
 
+#include <stdexcept>
 #include <yaml-cpp/yaml.h>
 
 namespace slamfuse::datasets {
@@ -25,10 +26,16 @@ YAML::Node find(const YAML::Node& root, const std::string& key) {
     return n;
 }
 
-void flatten(const YAML::Node& n, std::vector<double>& out) {
+/// Aliases make a node reachable many times: 8 lines of `&x [*w, *w, ...]` name 10^8 numbers while the
+/// file holds 80. No calibration list comes near kMaxNodes; beyond it the list is refused.
+constexpr std::size_t kMaxNodes = 4096;
+
+/// Throws std::length_error beyond kMaxNodes nodes visited (YAML::Exception for a non-number).
+void flatten(const YAML::Node& n, std::vector<double>& out, std::size_t& visited) {
+    if (++visited > kMaxNodes) throw std::length_error("too many entries");
     if (n.IsSequence()) {
         for (const YAML::Node& item : n)
-            flatten(item, out);
+            flatten(item, out, visited);
         return;
     }
     out.push_back(n.as<double>());
@@ -67,10 +74,14 @@ std::vector<double> YamlFile::numbers(const std::string& key) const {
     const YAML::Node n = find(*root_, key);
     if (!n.IsDefined()) throw DatasetError(path_ + ": no '" + key + "'");
     std::vector<double> out;
+    std::size_t visited = 0;
     try {
-        flatten(n, out);
+        flatten(n, out, visited);
     } catch (const YAML::Exception&) {
         throw DatasetError(path_ + ": '" + key + "' is not a list of numbers");
+    } catch (const std::length_error&) {
+        throw DatasetError(path_ + ": '" + key + "' has more than " + std::to_string(kMaxNodes) +
+                           " entries (aliases repeated?); not a calibration list");
     }
     return out;
 }
