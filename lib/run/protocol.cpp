@@ -1,7 +1,7 @@
 #include "run/protocol.hpp"
 
+#include <charconv>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,6 +30,26 @@ void check_version(const stream::StreamInfo& info, const std::string& peer, cons
     if (r == info.extra.end() || r->second != role)
         throw std::runtime_error(peer + " is not a slamfuse " + role + " (it answered as '" +
                                  (r == info.extra.end() ? std::string("nothing") : r->second) + "')");
+}
+
+/// The request's shared-memory token: exactly 16 hex digits, as encode_request writes it.
+std::uint64_t parse_token(const std::string& text) {
+    std::uint64_t token = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, token, 16);
+    if (text.size() != 16 || ec != std::errc() || ptr != end)
+        throw std::runtime_error("slam-run's shared-memory token '" + text + "' is not 16 hex digits");
+    return token;
+}
+
+/// The hello's pid: a positive decimal number.
+long parse_pid(const std::string& text) {
+    long pid = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, pid);
+    if (ec != std::errc() || ptr != end || pid <= 0)
+        throw std::runtime_error("the adapter's pid '" + text + "' is not a positive number");
+    return pid;
 }
 
 } // namespace
@@ -84,7 +104,7 @@ Request decode_request(const stream::StreamInfo& info) {
         const auto token = info.extra.find(kShmTokenKey);
         if (token == info.extra.end())
             throw std::runtime_error("slam-run named a shared-memory file but no token");
-        request.shm_token = std::strtoull(token->second.c_str(), nullptr, 16);
+        request.shm_token = parse_token(token->second);
     }
     const auto down = info.extra.find(kFifoDownKey), up = info.extra.find(kFifoUpKey);
     if ((down == info.extra.end()) != (up == info.extra.end()))
@@ -112,8 +132,7 @@ Hello decode_hello(const stream::StreamInfo& info) {
     }
     if (const auto it = info.extra.find(kShmKey); it != info.extra.end()) hello.shm = it->second == "mapped";
     if (const auto it = info.extra.find(kShmErrorKey); it != info.extra.end()) hello.shm_error = it->second;
-    if (const auto it = info.extra.find(kPidKey); it != info.extra.end())
-        hello.pid = std::atol(it->second.c_str());
+    if (const auto it = info.extra.find(kPidKey); it != info.extra.end()) hello.pid = parse_pid(it->second);
     if (const auto it = info.extra.find(kFifoKey); it != info.extra.end()) hello.fifo = it->second == "open";
     return hello;
 }

@@ -38,3 +38,26 @@ TEST_CASE("protocol: other versions, missing keys and the wrong role are refused
     CHECK_THROWS_WITH(run::decode_request(run::encode_hello({.algorithm = "gt"})),
                       doctest::Contains("not a slamfuse driver"));
 }
+
+TEST_CASE("protocol: a malformed token or pid is refused, not read as 0 or a wrapped number") {
+    // Found reading the decoders beside fuzz_protocol: strtoull and atol took any text ("zz" as token 0).
+    stream::StreamInfo request = run::encode_request({.shm_path = "/tmp/x.shm", .shm_token = 0xc0ffee});
+    CHECK(run::decode_request(request).shm_token == 0xc0ffee);
+    for (const char* bad :
+         {"zz", "00c0ffee", "-0000000000000001", "0x00000000c0ffee", "00000000c0ffee00ff"}) {
+        request.extra[run::kShmTokenKey] = bad;
+        CHECK_THROWS_WITH_AS(
+            run::decode_request(request),
+            ("slam-run's shared-memory token '" + std::string(bad) + "' is not 16 hex digits").c_str(),
+            std::runtime_error);
+    }
+    stream::StreamInfo hello = run::encode_hello({.algorithm = "gt", .pid = 4242});
+    CHECK(run::decode_hello(hello).pid == 4242);
+    for (const char* bad : {"", "12ab", "-5", "0", "99999999999999999999999"}) {
+        hello.extra[run::kPidKey] = bad;
+        CHECK_THROWS_WITH_AS(
+            run::decode_hello(hello),
+            ("the adapter's pid '" + std::string(bad) + "' is not a positive number").c_str(),
+            std::runtime_error);
+    }
+}
