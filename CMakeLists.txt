@@ -34,6 +34,14 @@ if(SLAMFUSE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(SLAMFUSE_FUZZ)
+  # Every library the fuzz targets link is instrumented for libFuzzer's coverage and checked by ASan and
+  # UBSan; a UBSan report aborts, so libFuzzer counts it as a crash (fuzz/CMakeLists.txt, docs/benchmarks.md).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(SLAMFUSE_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Default folder of the real dataset slices (SLAM_DATA overrides at run time)")
 

@@ -48,12 +48,22 @@ test-docker: build
 sanitize:
 	$(MAKE) test BUILD=build-sanitize CTEST_ARGS="$(CTEST_ARGS)" CMAKE_ARGS="$(CMAKE_ARGS) -DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLAMFUSE_WERROR=OFF"
 
-# libFuzzer on the stream reader for FUZZ_SECONDS (corpus kept in build-fuzz/corpus).
+# libFuzzer on every parser of outside input (fuzz/, docs/benchmarks.md "Fuzzing"): FUZZ_SECONDS in all,
+# shared evenly by the targets; it fails when a target finds a crash. fuzz-campaign: FUZZ_CAMPAIGN_SECONDS
+# per target, figures in bench/results/fuzz-campaign.json. Corpora are kept in build-fuzz/corpus/; the
+# seeds come from the real files in ../shared and examples/ (and stream-fixture's streams for the reader).
 FUZZ_SECONDS ?= 60
-fuzz: build
-	cmake -S . -B build-fuzz -DSLAMFUSE_FUZZ=ON -DSLAMFUSE_ONLY=stream -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
-	cmake --build build-fuzz -j $(JOBS) --target fuzz_reader
+FUZZ_CAMPAIGN_SECONDS ?= 300
+FUZZ_FOLDERS := stream;errors;geometry;fuzz;datasets;algorithm;run
+.PHONY: fuzz-build fuzz-campaign
+fuzz-build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target stream-fixture
+	cmake -S . -B build-fuzz -DSLAMFUSE_FUZZ=ON "-DSLAMFUSE_ONLY=$(FUZZ_FOLDERS)" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_targets
+fuzz: fuzz-build
 	scripts/run-fuzz.sh build-fuzz $(FUZZ_SECONDS)
+fuzz-campaign: fuzz-build
+	scripts/run-fuzz.sh build-fuzz $(FUZZ_CAMPAIGN_SECONDS) --campaign bench/results/fuzz-campaign.json
 
 # Every scripts/bench-NAME.sh is a benchmark: `make bench-NAME` runs one, `make bench` all.
 # Each writes bench/results/NAME.json and prints a table.

@@ -1,11 +1,10 @@
 // libFuzzer target: any bytes, on either reader path, end in records or a StreamError, never a crash,
 // and never an allocation beyond the payload cap. Every record returned is decoded as its type.
+#include "memory_file.hpp"
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
 #include "stream/records.hpp"
 
-#include <cstdio>
-#include <sys/mman.h>
 #include <unistd.h>
 
 using namespace slamfuse::stream;
@@ -82,16 +81,11 @@ void read_all(int fd, bool mmap_path) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // A memory file serves both paths: mapped as a regular file, or read block by block.
-    const int fd = ::memfd_create("fuzz", 0);
-    if (fd < 0) return 0;
-    if (size > 0 && ::write(fd, data, size) != static_cast<ssize_t>(size)) {
-        ::close(fd);
-        return 0;
-    }
+    const slamfuse::fuzzing::MemoryFile file(data, size);
+    if (!file.ok()) return 0;
     for (bool mapped : {true, false}) {
-        ::lseek(fd, 0, SEEK_SET);
-        read_all(fd, mapped);
+        ::lseek(file.fd(), 0, SEEK_SET);
+        read_all(file.fd(), mapped);
     }
-    ::close(fd);
     return 0;
 }
