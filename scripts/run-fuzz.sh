@@ -6,7 +6,8 @@
 #                                                                figures go to OUT.json and a table
 # Seeds are the first lines of the real files (../shared/data, SLAM_DATA; SLAMFuse's configs in
 # ../shared/upstream; examples/) and fuzz/seeds/TARGET/, so each fuzzer begins inside its format. They are
-# copied into BUILD_DIR/seeds/ at each run; what a target learns stays in BUILD_DIR/corpus/TARGET/.
+# copied into BUILD_DIR/seeds/ at each run; what a target learns stays in BUILD_DIR/corpus/TARGET/ (a
+# campaign starts from the seeds alone, in BUILD_DIR/campaign-corpus/).
 # A finding (crash, sanitizer report, out-of-memory, leak, a unit slower than 10 s) is kept as
 # BUILD_DIR/fuzz_TARGET-crash-* (or -oom-, -leak-, -timeout-).
 set -euo pipefail
@@ -20,9 +21,11 @@ upstream=$root/../shared/upstream/slamfuse-configs
 targets=(reader config trajectory dataset_text protocol calibration)
 
 seeds=$build/seeds
+corpora=$build/corpus
+if [ -n "$campaign" ]; then corpora=$build/campaign-corpus; rm -rf "$corpora"; fi # from the seeds alone
 rm -rf "$seeds"
 for t in "${targets[@]}"; do
-  mkdir -p "$seeds/$t" "$build/corpus/$t"
+  mkdir -p "$seeds/$t" "$corpora/$t"
   if [ -d "$root/fuzz/seeds/$t" ]; then cp "$root/fuzz/seeds/$t"/* "$seeds/$t/" 2>/dev/null || true; fi
 done
 n=0
@@ -62,7 +65,7 @@ else
   per_target=$((seconds / ${#targets[@]}))
   [ "$per_target" -ge 10 ] || per_target=10
 fi
-echo "fuzzing ${#targets[@]} targets for ${per_target}s each (seeds: $seeds, corpora: $build/corpus)"
+echo "fuzzing ${#targets[@]} targets for ${per_target}s each (seeds: $seeds, corpora: $corpora)"
 failed=()
 summaries=()
 for t in "${targets[@]}"; do
@@ -74,7 +77,7 @@ for t in "${targets[@]}"; do
   TIMEFORMAT="%U %S" # CPU seconds of the fuzzer: on a shared machine, exec/s of wall time understates it
   { time "$build/bin/fuzz_$t" -max_total_time="$per_target" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$build/fuzz_$t-" \
-    "$build/corpus/$t" "$seeds/$t" > "$log" 2>&1; } 2> "$log.cpu" || status=$?
+    "$corpora/$t" "$seeds/$t" > "$log" 2>&1; } 2> "$log.cpu" || status=$?
   after=$(ls "$build" | grep -c "^fuzz_$t-" || true)
   summaries+=("$t $status $((after - before)) $(awk '{print $1 + $2}' "$log.cpu") $(cut -d' ' -f1 /proc/loadavg) $log")
   if [ "$status" -ne 0 ]; then
