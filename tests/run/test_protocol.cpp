@@ -1,6 +1,7 @@
 #include "run/protocol.hpp"
 
 #include <doctest/doctest.h>
+#include <stdexcept>
 
 using namespace slamfuse;
 
