@@ -34,7 +34,12 @@ if(SLAMFUSE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Each program records only the shared libraries it calls (a library linked for one reader is no load
+# cost for a tool that never reads that format); the heavy readers are modules (cmake/modules.cmake).
+add_link_options(-Wl,--as-needed)
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(cmake/modules.cmake)
 set(SLAMFUSE_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Default folder of the real dataset slices (SLAM_DATA overrides at run time)")
 
 configure_file(lib/version.hpp.in ${CMAKE_BINARY_DIR}/generated/slamfuse/version.hpp @ONLY)
@@ -47,7 +52,8 @@ function(slamfuse_add_folders parent)
   file(GLOB dirs LIST_DIRECTORIES true ${parent}/*)
   foreach(dir ${dirs})
     get_filename_component(name ${dir} NAME)
-    if(EXISTS ${dir}/CMakeLists.txt AND (NOT SLAMFUSE_ONLY OR name IN_LIST SLAMFUSE_ONLY OR name STREQUAL "support"))
+    if(EXISTS ${dir}/CMakeLists.txt AND (NOT SLAMFUSE_ONLY OR name IN_LIST SLAMFUSE_ONLY OR name STREQUAL "support"
+       OR name STREQUAL "modules"))
       add_subdirectory(${dir})
     endif()
   endforeach()

@@ -9,16 +9,17 @@ import sys
 # include"); "slamfuse" is the generated version header.
 ALLOWED = {
     "stream": set(),
+    "modules": set(),
     "errors": {"stream"},
     "geometry": {"stream", "errors"},
-    "algorithm": {"stream", "errors"},
-    "algorithms": {"algorithm", "geometry", "stream", "errors"},
+    "algorithm": {"modules", "stream", "errors"},
+    "algorithms": {"modules", "algorithm", "geometry", "stream", "errors"},
     "run": {"algorithm", "stream", "errors", "slamfuse"},
-    "bag": {"geometry", "stream"},
-    "datasets": {"bag", "geometry", "stream", "errors"},
-    "fuzz": {"geometry", "stream", "errors"},
-    "eval": {"geometry", "stream", "errors"},
-    "diagnose": {"eval", "geometry", "stream", "errors"},
+    "bag": {"modules", "geometry", "stream"},
+    "datasets": {"modules", "bag", "geometry", "stream", "errors"},
+    "fuzz": {"modules", "geometry", "stream", "errors"},
+    "eval": {"modules", "geometry", "stream", "errors"},
+    "diagnose": {"modules", "eval", "geometry", "stream", "errors"},
     "cli": {"errors", "stream", "slamfuse"},
 }
 
