@@ -14,11 +14,14 @@ target_include_directories(slamfuse_rosbag SYSTEM INTERFACE ${SLAMFUSE_ROSBAG_IN
   ${SLAMFUSE_ROSBAG_INCLUDE}/ament_index_cpp ${SLAMFUSE_ROSBAG_INCLUDE}/rcpputils
   ${SLAMFUSE_ROSBAG_INCLUDE}/rcutils)
 
-# The files that include ROS message headers: C++17 (the headers use std::allocator<void>::rebind).
-add_library(slam_bag_ros STATIC bag.cpp decode_pose.cpp decode_cloud.cpp decode_image.cpp points.cpp)
-set_target_properties(slam_bag_ros PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(slam_bag_ros PRIVATE slamfuse_rosbag opencv_core opencv_imgcodecs)
-target_include_directories(slam_bag_ros PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The module slamfuse-rosbag.so: the files that include ROS message headers (bag.cpp behind reader.hpp),
+# C++17 (the headers use std::allocator<void>::rebind). Only a program that opens a bag loads it, and ROS.
+slamfuse_add_module(rosbag bag.cpp decode_pose.cpp decode_cloud.cpp decode_image.cpp points.cpp types.cpp)
+set_target_properties(slamfuse-rosbag PROPERTIES CXX_STANDARD 17)
+target_link_libraries(slamfuse-rosbag PRIVATE slamfuse_rosbag opencv_core opencv_imgcodecs)
+target_include_directories(slamfuse-rosbag PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-add_library(slam_bag STATIC trajectory.cpp stream.cpp transforms.cpp)
-target_link_libraries(slam_bag PUBLIC slam_bag_ros slam_stream slam_geometry)
+# Bag (open.cpp: loads the module on first use), trajectories and stream records from bags: no ROS.
+add_library(slam_bag STATIC open.cpp types.cpp points.cpp trajectory.cpp stream.cpp transforms.cpp)
+target_link_libraries(slam_bag PUBLIC slam_modules slam_stream slam_geometry)
+slamfuse_uses_module(slam_bag rosbag)

@@ -1,6 +1,7 @@
 #pragma once
 // ROS 1 bags (format 2.0, any chunk compression) through Debian's librosbag_storage. ROS and boost stay
-// inside bag.cpp (pimpl): this header is plain structs. The ROS message headers need C++17 (they use
+// inside the module slamfuse-rosbag.so (bag.cpp, loaded when the first bag is opened: reader.hpp): this
+// header is plain structs. The ROS message headers need C++17 (they use
 // std::allocator<void>::rebind, gone in C++20), so this header and the files that decode messages keep to
 // C++17 and know nothing of lib/stream; bag/stream.hpp turns these structs into stream records.
 #include <array>
@@ -84,9 +85,12 @@ bool is_image_type(const std::string& type); // Image and CompressedImage
 bool is_imu_type(const std::string& type);
 bool is_camera_info_type(const std::string& type);
 
+class Reader;
+
 class Bag {
   public:
     /// Opens and indexes the bag; throws BagError ("PATH: not a readable ROS 1 bag (...)").
+    /// Loads the ROS module on first use (BagError naming the path when it cannot be loaded).
     explicit Bag(const std::string& path);
     ~Bag();
     Bag(Bag&&) noexcept;
@@ -121,8 +125,8 @@ class Bag {
     std::string frame_id(const std::string& topic, std::size_t i) const;
 
   private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
+    std::string path_;
+    std::unique_ptr<Reader> reader_;
 };
 
 } // namespace slamfuse::bag

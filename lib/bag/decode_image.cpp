@@ -27,22 +27,6 @@ Encoding encoding_of(const std::string& encoding) {
 
 } // namespace
 
-std::uint32_t bytes_per_pixel(Encoding e) {
-    switch (e) {
-    case Encoding::Mono8:
-        return 1;
-    case Encoding::Rgb8:
-    case Encoding::Bgr8:
-        return 3;
-    case Encoding::Mono16:
-    case Encoding::Depth16:
-        return 2;
-    case Encoding::Depth32F:
-        return 4;
-    }
-    return 1;
-}
-
 ImageMessage decode_image(const sensor_msgs::Image& m) {
     ImageMessage out;
     out.stamp_ns = stamp(m.header);
