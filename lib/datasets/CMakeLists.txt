@@ -1,4 +1,9 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+# OpenCV's codecs only in the module slamfuse-image-files.so (common/image_codec.hpp), loaded on the first
+# image file.
+slamfuse_add_module(image-files common/image_codec.cpp)
+target_link_libraries(slamfuse-image-files PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
+target_include_directories(slamfuse-image-files PRIVATE ${OpenCV_INCLUDE_DIRS})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED) # calibration files (scripts/packages/convert.txt)
 # ROS bags (lib/bag), also when SLAMFUSE_ONLY leaves that folder out.
@@ -17,4 +22,5 @@ add_library(slam_datasets STATIC
   synthetic/trajectory.cpp synthetic/scene.cpp synthetic/render.cpp synthetic/imu.cpp synthetic/generator.cpp
   export/export.cpp
  )
-target_link_libraries(slam_datasets PUBLIC slam_stream slam_geometry Eigen3::Eigen PRIVATE slam_bag yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)
+target_link_libraries(slam_datasets PUBLIC slam_stream slam_geometry Eigen3::Eigen PRIVATE slam_modules slam_bag yaml-cpp)
+slamfuse_uses_module(slam_datasets image-files)

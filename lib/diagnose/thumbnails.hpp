@@ -1,5 +1,6 @@
 #pragma once
-// Small pictures of sensor data for the report. No OpenCV here: it stays in thumbnails.cpp.
+// Small pictures of sensor data for the report. No OpenCV here: images are encoded by the module
+// slamfuse-thumbnails.so (thumbnail_image.hpp).
 #include "diagnose/run_data.hpp"
 #include "stream/records.hpp"
 

@@ -1,63 +1,46 @@
 #include "eval/input_metrics.hpp"
 
-#include "stream/opencv.hpp"
+#include "eval/image_metrics.hpp"
+#include "modules/modules.hpp"
 
 #include <cmath>
-#include <opencv2/features2d.hpp>
-#include <opencv2/imgproc.hpp>
+#include <cstring>
 #include <stdexcept>
 
 namespace slamfuse::eval {
 
 ImageMetrics image_metrics(const stream::Image& image, int orb_features) {
-    const cv::Mat view = stream::as_mat(image);
-    cv::Mat gray;
-    switch (image.format) {
-    case stream::PixelFormat::Mono8:
-        gray = view;
-        break;
-    case stream::PixelFormat::Rgb8:
-        cv::cvtColor(view, gray, cv::COLOR_RGB2GRAY);
-        break;
-    case stream::PixelFormat::Bgr8:
-        cv::cvtColor(view, gray, cv::COLOR_BGR2GRAY);
-        break;
-    default:
+    if (image.format != stream::PixelFormat::Mono8 && image.format != stream::PixelFormat::Rgb8 &&
+        image.format != stream::PixelFormat::Bgr8)
         throw std::invalid_argument("image metrics need an 8-bit image, got " +
                                     stream::to_string(image.format));
-    }
-    ImageMetrics m;
-    cv::Scalar mean, stddev;
-    cv::meanStdDev(gray, mean, stddev);
-    m.brightness = mean[0];
-    m.contrast = stddev[0];
-    cv::Mat gx, gy, magnitude;
-    cv::Sobel(gray, gx, CV_64F, 1, 0, 3);
-    cv::Sobel(gray, gy, CV_64F, 0, 1, 3);
-    cv::magnitude(gx, gy, magnitude);
-    m.sharpness = cv::sum(magnitude)[0] / (static_cast<double>(gray.cols) * gray.rows);
-    std::vector<cv::KeyPoint> keypoints;
-    cv::ORB::create(orb_features)->detect(gray, keypoints);
-    m.keypoints = static_cast<double>(keypoints.size());
-    return m;
+    return modules::get<ImageMetricsModule>("image-metrics").image_metrics(image, orb_features);
 }
 
 double depth_valid_ratio(const stream::Image& depth) {
-    const cv::Mat view = stream::as_mat(depth);
-    const double pixels = static_cast<double>(view.rows) * view.cols;
+    const double pixels = static_cast<double>(depth.width) * depth.height;
     if (pixels == 0) return 0;
-    if (view.type() == CV_16UC1) return cv::countNonZero(view) / pixels;
-    if (view.type() == CV_32FC1) {
-        std::size_t valid = 0;
-        for (int r = 0; r < view.rows; ++r) {
-            const float* row = view.ptr<float>(r);
-            for (int c = 0; c < view.cols; ++c)
-                valid += std::isfinite(row[c]) && row[c] > 0;
+    const bool integer =
+        depth.format == stream::PixelFormat::Depth16 || depth.format == stream::PixelFormat::Mono16;
+    if (!integer && depth.format != stream::PixelFormat::Depth32F)
+        throw std::invalid_argument("depth metrics need a 16-bit or float depth image, got " +
+                                    stream::to_string(depth.format));
+    std::size_t valid = 0;
+    for (std::uint32_t r = 0; r < depth.height; ++r) {
+        const std::uint8_t* row = depth.data + std::size_t{r} * depth.stride;
+        for (std::uint32_t c = 0; c < depth.width; ++c) {
+            if (integer) {
+                std::uint16_t v;
+                std::memcpy(&v, row + 2 * c, 2);
+                valid += v != 0;
+            } else {
+                float v;
+                std::memcpy(&v, row + 4 * c, 4);
+                valid += std::isfinite(v) && v > 0;
+            }
         }
-        return static_cast<double>(valid) / pixels;
     }
-    throw std::invalid_argument("depth metrics need a 16-bit or float depth image, got " +
-                                stream::to_string(depth.format));
+    return static_cast<double>(valid) / pixels;
 }
 
 CloudMetrics cloud_metrics(const stream::PointCloud& cloud) {

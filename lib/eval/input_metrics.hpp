@@ -1,5 +1,6 @@
 #pragma once
-// Quality of the sensor data the algorithm saw. No OpenCV here: it stays in input_metrics.cpp.
+// Quality of the sensor data the algorithm saw. No OpenCV here: the image metrics are the module
+// slamfuse-image-metrics.so (image_metrics.hpp), loaded on the first image.
 #include "stream/records.hpp"
 
 #include <cstddef>

@@ -1,12 +1,10 @@
 #include "fuzz/fuzzer.hpp"
 
-#include "fuzz/camera.hpp"
 #include "fuzz/catalogue.hpp"
-#include "fuzz/depth.hpp"
+#include "fuzz/images.hpp"
 #include "fuzz/imu.hpp"
 #include "fuzz/lidar.hpp"
 #include "fuzz/rng.hpp"
-#include "stream/opencv.hpp"
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
 
@@ -32,7 +30,7 @@ struct Fuzzer::SensorState {
     std::vector<Binding> bindings;
     std::size_t history_depth = 0; // frames of original data kept (delay, duplicate)
     std::deque<std::vector<std::byte>> history;
-    cv::Mat images[2]; // camera results, reused frame after frame (ping-pong along a chain of perturbations)
+    std::shared_ptr<ImageBuffers> images; // image and depth results, reused frame after frame
 };
 
 namespace {
@@ -44,6 +42,13 @@ struct Applied {
     Values values;
     std::uint64_t seed;
 };
+
+std::vector<ImageStep> steps_of(const std::vector<Applied>& applied, Family family) {
+    std::vector<ImageStep> steps;
+    for (const Applied& a : applied)
+        if (a.family == family) steps.push_back({&a.perturbation->kind, &a.values, a.seed});
+    return steps;
+}
 
 bool fits(Family family, SensorKind kind) {
     switch (family) {
@@ -333,18 +338,11 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
     const RecordType type = record.type();
     if (type == RecordType::Image) {
         const stream::Image image = stream::decode<stream::Image>(working);
-        cv::Mat current = stream::as_mat(image);
-        int buffer = 0;
-        for (const Applied& a : applied) {
-            if (a.family != Family::Camera) continue;
-            cv::Mat& next = state.images[buffer];
-            buffer ^= 1;
-            perturb_camera(a.perturbation->kind, a.values, current, next, a.seed,
-                           image.format == stream::PixelFormat::Rgb8);
-            current = next;
-        }
-        out.writer().write(RecordType::Image, meta,
-                           stream::encode(stream::as_image(current, image.format, image.depth_scale)));
+        if (!state.images) state.images = make_image_buffers();
+        const stream::Image out_image =
+            image_perturbations().camera(*state.images, image, steps_of(applied, Family::Camera),
+                                         image.format == stream::PixelFormat::Rgb8);
+        out.writer().write(RecordType::Image, meta, stream::encode(out_image));
     } else if (type == RecordType::Depth) {
         const stream::Image image = stream::decode<stream::Image>(working);
         const double scale =
@@ -352,26 +350,14 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
                 ? (image.depth_scale > 0 ? image.depth_scale : reader.sensor(h.sensor_id).depth_scale)
                 : 1.0;
         if (scale <= 0) throw std::runtime_error("depth record without a depth scale");
-        // raw / scale divided in double and rounded once to float, so that a raw value at a round
-        // number of metres (TUM: 4000 = 0.8 m) becomes the same float as that number in the config.
         if (image.format != stream::PixelFormat::Depth16 && image.format != stream::PixelFormat::Mono16 &&
             image.format != stream::PixelFormat::Depth32F)
             throw std::runtime_error("depth perturbations need 16-bit or float depth, not " +
                                      stream::to_string(image.format));
-        const cv::Mat raw_in = stream::as_mat(image);
-        cv::Mat metres(raw_in.size(), CV_32F);
-        if (image.format == stream::PixelFormat::Depth32F)
-            raw_in.copyTo(metres);
-        else
-            for (int y = 0; y < raw_in.rows; ++y)
-                for (int x = 0; x < raw_in.cols; ++x)
-                    metres.at<float>(y, x) = static_cast<float>(raw_in.at<std::uint16_t>(y, x) / scale);
-        for (const Applied& a : applied)
-            if (a.family == Family::Depth) perturb_depth(a.perturbation->kind, a.values, metres, a.seed);
-        cv::Mat raw;
-        metres.convertTo(raw, stream::cv_type(image.format), scale);
-        out.writer().write(RecordType::Depth, meta,
-                           stream::encode(stream::as_image(raw, image.format, image.depth_scale)));
+        if (!state.images) state.images = make_image_buffers();
+        const stream::Image out_image =
+            image_perturbations().depth(*state.images, image, scale, steps_of(applied, Family::Depth));
+        out.writer().write(RecordType::Depth, meta, stream::encode(out_image));
     } else if (type == RecordType::PointCloud) {
         const auto cloud = stream::decode<stream::PointCloud>(working);
         std::vector<stream::Point> points(cloud.points.begin(), cloud.points.end());

@@ -3,6 +3,7 @@
 #include "fuzz/catalogue.hpp"
 #include "fuzz/config.hpp"
 #include "fuzz/fuzzer.hpp"
+#include "fuzz/images.hpp"
 #include "fuzz/schema.hpp"
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
@@ -10,7 +11,6 @@
 #include "stream/writer.hpp"
 
 #include <cstdio>
-#include <opencv2/core/utility.hpp>
 #include <unistd.h>
 
 using namespace slamfuse;
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
             return kOk;
         }
         if (config_path.empty()) throw UsageError("--config is required (see --help)");
-        if (threads > 0) cv::setNumThreads(threads);
+        if (threads > 0) fuzz::set_image_threads(threads);
         try {
             const fuzz::Config config = fuzz::load_config(config_path);
             for (const auto& warning : config.warnings)

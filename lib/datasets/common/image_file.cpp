@@ -1,76 +1,60 @@
 #include "datasets/common/image_file.hpp"
 
+#include "datasets/common/image_codec.hpp"
 #include "datasets/common/text.hpp"
-#include "stream/opencv.hpp"
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include "modules/modules.hpp"
 
 namespace slamfuse::datasets {
 namespace {
 
-cv::Mat decode(const std::string& path, stream::PixelFormat format) {
-    require_file(path, "image");
-    const bool sixteen = format == stream::PixelFormat::Depth16 || format == stream::PixelFormat::Mono16;
-    const int flags = sixteen                                ? cv::IMREAD_ANYDEPTH
-                      : format == stream::PixelFormat::Mono8 ? cv::IMREAD_GRAYSCALE
-                                                             : cv::IMREAD_COLOR;
-    cv::Mat mat;
+const ImageCodecModule& codec() {
     try {
-        mat = cv::imread(path, flags);
-    } catch (const cv::Exception&) {
-        mat.release();
+        return modules::get<ImageCodecModule>("image-files");
+    } catch (const modules::ModuleError& e) {
+        throw DatasetError(e.what());
     }
-    if (mat.empty()) throw DatasetError(path + ": unreadable image");
-    if (sixteen && mat.type() != CV_16UC1)
-        throw DatasetError(path + ": expected a 16-bit single-channel image");
-    if (format == stream::PixelFormat::Rgb8) cv::cvtColor(mat, mat, cv::COLOR_BGR2RGB);
-    return mat;
+}
+
+DecodedImage decode(const std::string& path, stream::PixelFormat format) {
+    require_file(path, "image");
+    DecodedImage image;
+    if (const char* error = codec().decode(path, format, image)) throw DatasetError(path + ": " + error);
+    return image;
 }
 
 } // namespace
 
 ImageShape probe_image_any(const std::string& path) {
     require_file(path, "image");
-    cv::Mat mat;
-    try {
-        mat = cv::imread(path, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception&) {
-        mat.release();
-    }
-    if (mat.empty()) throw DatasetError(path + ": unreadable image");
-    const stream::PixelFormat f = mat.depth() == CV_16U ? stream::PixelFormat::Mono16
-                                  : mat.channels() == 1 ? stream::PixelFormat::Mono8
-                                                        : stream::PixelFormat::Rgb8;
-    return {static_cast<std::uint32_t>(mat.cols), static_cast<std::uint32_t>(mat.rows), f};
+    DecodedImage image;
+    if (const char* error = codec().decode_any(path, image)) throw DatasetError(path + ": " + error);
+    return {image.width, image.height, image.format};
 }
 
 ImageShape probe_image(const std::string& path, stream::PixelFormat format) {
-    const cv::Mat mat = decode(path, format);
-    return {static_cast<std::uint32_t>(mat.cols), static_cast<std::uint32_t>(mat.rows), format};
+    const DecodedImage image = decode(path, format);
+    return {image.width, image.height, format};
 }
 
 void write_image_file(stream::Writer& writer, stream::RecordType type, const stream::RecordMeta& meta,
                       const std::string& path, const ImageShape& expected, double depth_scale) {
-    const cv::Mat mat = decode(path, expected.format);
-    if (static_cast<std::uint32_t>(mat.cols) != expected.width ||
-        static_cast<std::uint32_t>(mat.rows) != expected.height)
-        throw DatasetError(path + ": image is " + std::to_string(mat.cols) + "x" + std::to_string(mat.rows) +
-                           ", the sequence's images are " + std::to_string(expected.width) + "x" +
-                           std::to_string(expected.height));
-    writer.write(type, meta, stream::encode(stream::as_image(mat, expected.format, depth_scale)));
+    const DecodedImage image = decode(path, expected.format);
+    if (image.width != expected.width || image.height != expected.height)
+        throw DatasetError(path + ": image is " + std::to_string(image.width) + "x" +
+                           std::to_string(image.height) + ", the sequence's images are " +
+                           std::to_string(expected.width) + "x" + std::to_string(expected.height));
+    stream::Image view;
+    view.width = image.width;
+    view.height = image.height;
+    view.stride = image.width * stream::bytes_per_pixel(expected.format);
+    view.format = expected.format;
+    view.depth_scale = depth_scale;
+    view.data = image.pixels.data();
+    writer.write(type, meta, stream::encode(view));
 }
 
 void write_png(const std::string& path, const stream::Image& image) {
-    cv::Mat mat = stream::as_mat(image);
-    cv::Mat out;
-    if (image.format == stream::PixelFormat::Rgb8)
-        cv::cvtColor(mat, out, cv::COLOR_RGB2BGR);
-    else if (image.format == stream::PixelFormat::Depth32F)
-        mat.convertTo(out, CV_16UC1, 1000.0); // mm
-    else
-        out = mat;
-    if (!cv::imwrite(path, out)) throw DatasetError(path + ": cannot write PNG");
+    if (const char* error = codec().write_png(path, image)) throw DatasetError(path + ": " + error);
 }
 
 } // namespace slamfuse::datasets
