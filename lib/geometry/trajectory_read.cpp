@@ -1,9 +1,9 @@
 #include "geometry/trajectory_io.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 
 namespace slamfuse::geometry {
 
@@ -12,20 +12,38 @@ namespace {
 __extension__ typedef __int128 Int128;
 
 std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw TrajectoryError(path + ": cannot open");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) throw TrajectoryError(path + ": cannot open");
+    std::string text;
+    char block[1 << 16];
+    for (std::size_t n; (n = std::fread(block, 1, sizeof block, file)) > 0;)
+        text.append(block, n);
+    const bool failed = std::ferror(file);
+    std::fclose(file);
+    if (failed) throw TrajectoryError(path + ": cannot read");
+    return text;
 }
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
     throw TrajectoryError(name + ":" + std::to_string(line) + ": " + what);
 }
 
+/// The fields of a line: the first kMaxFields kept, all counted (no allocation per line).
+struct Fields {
+    static constexpr std::size_t kMaxFields = 16;
+    std::string_view field[kMaxFields];
+    std::size_t count = 0;
+    std::size_t size() const { return count; }
+    std::string_view operator[](std::size_t i) const { return field[i]; }
+    void add(std::string_view f) {
+        if (count < kMaxFields) field[count] = f;
+        ++count;
+    }
+};
+
 /// Splits a line into fields at whitespace, or at commas (with optional spaces) when `csv`.
-std::vector<std::string_view> split(std::string_view line, bool csv) {
-    std::vector<std::string_view> fields;
+Fields split(std::string_view line, bool csv) {
+    Fields fields;
     std::size_t i = 0;
     const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
     while (i < line.size()) {
@@ -39,13 +57,13 @@ std::vector<std::string_view> split(std::string_view line, bool csv) {
             std::size_t end = j;
             while (end > i && space(line[end - 1]))
                 --end;
-            fields.push_back(line.substr(i, end - i));
+            fields.add(line.substr(i, end - i));
             i = j + 1;
             if (j == line.size()) break;
         } else {
             while (j < line.size() && !space(line[j]))
                 ++j;
-            fields.push_back(line.substr(i, j - i));
+            fields.add(line.substr(i, j - i));
             i = j;
         }
     }
@@ -229,6 +247,10 @@ Trajectory parse_trajectory(std::string_view text, const std::string& name, cons
         options.format == TrajectoryFormat::Auto ? detect_format(text, name) : options.format;
     Trajectory traj;
     traj.source = name;
+    const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+    traj.poses.reserve(lines);
+    traj.lines.reserve(lines);
+    if (format != TrajectoryFormat::Kitti) traj.stamps_ns.reserve(lines);
     const bool csv = format == TrajectoryFormat::Euroc;
     const std::size_t columns = format == TrajectoryFormat::Kitti ? 12 : 8;
     int stamps_in_ns = format == TrajectoryFormat::Euroc ? 1 : -1; // -1: decided on the first line

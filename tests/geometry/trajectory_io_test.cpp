@@ -1,4 +1,5 @@
-// Trajectory readers and writers: formats, exact stamps, checks with file and line, round trips.
+// Trajectory readers and writers: formats, exact stamps, checks with file and line, round trips, and the
+// parser's edge cases (exponents, CRLF, comments, trailing blanks).
 #include "geometry/trajectory_io.hpp"
 #include "support.hpp"
 
@@ -172,4 +173,63 @@ TEST_CASE("KITTI times files are checked against the poses") {
     o.times_path = dir + "/t2.txt";
     CHECK_THROWS_WITH_AS(read_trajectory(dir + "/k.txt", o),
                          doctest::Contains("t2.txt:2: time not after the previous one"), TrajectoryError);
+}
+
+// Edge cases of the text parser, the expected values written out by hand from the text.
+TEST_CASE("TUM: exponents, signs, CRLF, comments, blank lines, trailing blanks") {
+    const std::string text = "# timestamp tx ty tz qx qy qz qw\r\n"
+                             "\r\n"
+                             "1.5e0 1e-3 -2.5E+1 +3 0 0 0 1 \t\r\n"
+                             "   # an indented comment\r\n"
+                             " \t \r\n"
+                             "\t2.000000001 0.5 0 0 0 0 0.7071067811865476 0.7071067811865476\r\n";
+    const Trajectory t = parse_trajectory(text, "t.txt");
+    REQUIRE(t.size() == 2);
+    CHECK(t.stamps_ns == std::vector<std::int64_t>{1'500'000'000, 2'000'000'001});
+    CHECK(t.lines == std::vector<std::size_t>{3, 6});
+    CHECK(t.poses[0].translation().x() == 0.001);
+    CHECK(t.poses[0].translation().y() == -25.0);
+    CHECK(t.poses[0].translation().z() == 3.0);
+    CHECK(t.poses[0].linear().isApprox(Eigen::Matrix3d::Identity()));
+    // qz = qw = sqrt(1/2): 90 degrees about z, x -> y.
+    CHECK(t.poses[1].translation().x() == 0.5);
+    CHECK(t.poses[1].linear()(1, 0) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(t.poses[1].linear()(0, 1) == doctest::Approx(-1.0).epsilon(1e-12));
+    CHECK(t.poses[1].linear()(0, 0) == doctest::Approx(0.0).epsilon(1e-12));
+}
+
+TEST_CASE("a stamp with an exponent is exact; a file without a final line end reads its last line") {
+    const Trajectory t = parse_trajectory("1.7e9 0 0 0 0 0 0 1\n1.700000000000000001E+9 1 0 0 0 0 0 1", "t");
+    CHECK(t.stamps_ns == std::vector<std::int64_t>{1'700'000'000'000'000'000, 1'700'000'000'000'000'001});
+}
+
+TEST_CASE("KITTI: exponents and CRLF") {
+    const Trajectory t = parse_trajectory("1 0 0 1e1 0 1 0 -2.5e-1 0 0 1 3E0\r\n"
+                                          "1.0 0.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 0.0 1.0 0.0 \r\n",
+                                          "k.txt");
+    REQUIRE(t.size() == 2);
+    CHECK_FALSE(t.has_stamps());
+    CHECK(t.poses[0].translation() == Eigen::Vector3d(10, -0.25, 3));
+    CHECK(t.poses[1].translation() == Eigen::Vector3d(0, 0, 0));
+}
+
+TEST_CASE("EuRoC CSV: spaces around fields, CRLF, extra columns") {
+    const Trajectory t = parse_trajectory(
+        "#timestamp [ns],p_x,p_y,p_z,q_w,q_x,q_y,q_z\r\n"
+        "1403715524907143168, 1.0 ,2,3e0, 1,0,0,0 , 9, 8, 7, 6, 5, 4, 3, 2, 1, 0, -1, -2\r\n",
+        "e.csv");
+    REQUIRE(t.size() == 1);
+    CHECK(t.stamps_ns == std::vector<std::int64_t>{1403715524907143168});
+    CHECK(t.poses[0].translation() == Eigen::Vector3d(1, 2, 3));
+    CHECK(t.poses[0].linear().isApprox(Eigen::Matrix3d::Identity()));
+}
+
+TEST_CASE("bad numbers and column counts name the line") {
+    CHECK(error_of("1 0 0 0 0 0 0 1\r\n2 0 0 1e 0 0 0 1\r\n") == "t.txt:2: not a number: '1e'");
+    CHECK(error_of("1 0 0 0.5x 0 0 0 1\n") == "t.txt:1: not a number: '0.5x'");
+    CHECK(error_of("1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1 7\n") == "t.txt:2: expected 8 tum columns, got 9");
+    // far more fields than a line may hold: counted, not kept
+    CHECK(error_of("1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1\n") ==
+          "t.txt:2: expected 8 tum columns, got 24");
+    CHECK(error_of("1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0\n") == "t.txt:2: expected 8 tum columns, got 7");
 }
