@@ -5,7 +5,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(SLAMFUSE_PACKAGE_TARGETS slam_errors slam_stream slam_algorithm slam_adapter)
+set(SLAMFUSE_PACKAGE_TARGETS slam_errors slam_stream slam_modules slam_algorithm slam_adapter)
 foreach(target ${SLAMFUSE_PACKAGE_TARGETS})
   string(REPLACE "slam_" "" export_name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
@@ -14,7 +14,7 @@ endforeach()
 install(TARGETS ${SLAMFUSE_PACKAGE_TARGETS} EXPORT slamfuseTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 set(include_root ${CMAKE_INSTALL_INCLUDEDIR}/slamfuse)
-foreach(dir errors stream algorithm)
+foreach(dir errors stream modules algorithm)
   install(DIRECTORY lib/${dir}/ DESTINATION ${include_root}/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(FILES lib/run/adapter.hpp lib/run/clock.hpp lib/run/fifo.hpp lib/run/input_watch.hpp lib/run/protocol.hpp

@@ -1,5 +1,8 @@
 #include "algorithm/registry.hpp"
 
+#include "errors/errors.hpp"
+#include "modules/modules.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +17,32 @@ namespace {
 std::map<std::string, AlgorithmInfo>& table() {
     static std::map<std::string, AlgorithmInfo> algorithms; // built on first use: safe during static init
     return algorithms;
+}
+
+struct DeclaredModule {
+    std::vector<std::string> names;
+    bool loaded = false;
+};
+std::map<std::string, DeclaredModule>& declared() {
+    static std::map<std::string, DeclaredModule> modules;
+    return modules;
+}
+
+/// Registers what the module registered in its own copy of the registry (its code stays loaded).
+void load(const std::string& name, DeclaredModule& module) {
+    if (module.loaded) return;
+    module.loaded = true;
+    const AlgorithmModule* exported = nullptr;
+    try {
+        exported = &modules::get<AlgorithmModule>(name);
+    } catch (const modules::ModuleError& e) {
+        throw Failure(e.what());
+    }
+    for (const AlgorithmInfo* info : exported->algorithms())
+        if (!table().count(info->name)) register_algorithm(*info);
+    for (const std::string& algorithm : module.names)
+        if (!table().count(algorithm))
+            throw std::logic_error("module " + name + " does not register algorithm '" + algorithm + "'");
 }
 
 /// "integer in [1, 99]", "flag", "one of auto, rgbd".
@@ -52,7 +81,19 @@ bool register_algorithm(AlgorithmInfo info) {
     return true;
 }
 
+bool declare_module(std::string module, std::vector<std::string> names) {
+    for (const auto& [other, declared_module] : declared())
+        for (const std::string& name : names)
+            if (std::count(declared_module.names.begin(), declared_module.names.end(), name))
+                throw std::logic_error("algorithm '" + name + "' declared by modules " + other + " and " +
+                                       module);
+    declared()[std::move(module)].names = std::move(names);
+    return true;
+}
+
 std::vector<const AlgorithmInfo*> algorithms() {
+    for (auto& [name, module] : declared())
+        load(name, module);
     std::vector<const AlgorithmInfo*> all;
     for (const auto& [name, info] : table())
         all.push_back(&info);
@@ -60,15 +101,25 @@ std::vector<const AlgorithmInfo*> algorithms() {
 }
 
 const AlgorithmInfo* find_algorithm(const std::string& name) {
+    if (!table().count(name))
+        for (auto& [module_name, module] : declared())
+            if (std::count(module.names.begin(), module.names.end(), name)) load(module_name, module);
     const auto it = table().find(name);
     return it == table().end() ? nullptr : &it->second;
 }
 
 const AlgorithmInfo& require_algorithm(const std::string& name) {
     if (const AlgorithmInfo* info = find_algorithm(name)) return *info;
-    std::string known;
-    for (const AlgorithmInfo* info : algorithms())
-        known += (known.empty() ? "" : ", ") + info->name;
+    std::string known; // without loading a module: each declared name and each registered one
+    std::vector<std::string> names;
+    for (const auto& [n, info] : table())
+        names.push_back(n);
+    for (const auto& [module_name, module] : declared())
+        names.insert(names.end(), module.names.begin(), module.names.end());
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    for (const std::string& n : names)
+        known += (known.empty() ? "" : ", ") + n;
     throw UsageError("unknown algorithm '" + name + "' (built in: " + known + "; see --list)");
 }
 

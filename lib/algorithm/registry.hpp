@@ -1,6 +1,8 @@
 #pragma once
 // Built-in algorithms by name. An algorithm's folder (lib/algorithms/...) registers itself with
-// SLAMFUSE_REGISTER_ALGORITHM; a program that links `slam_algorithms` sees every one of them.
+// SLAMFUSE_REGISTER_ALGORITHM; a program that links `slam_algorithms` sees every one of them. A program
+// may instead declare modules of algorithms (SLAMFUSE_ALGORITHM_MODULE: slamfuse-NAME.so, lib/modules),
+// each loaded on the first use of one of its algorithms, or by algorithms() (every one, for --list).
 #include "algorithm/algorithm.hpp"
 #include "algorithm/params.hpp"
 
@@ -36,9 +38,18 @@ AlgorithmInfo describe(std::string name, std::string summary, std::vector<Sensor
 /// Adds an algorithm; a second one of the same name, or a default outside its own range, throws
 /// std::logic_error (a programming error, found when the program starts).
 bool register_algorithm(AlgorithmInfo info);
-/// Every registered algorithm, sorted by name.
+/// Declares that module `module` registers the algorithms `names`; find_algorithm loads it when asked
+/// for one of them. Throws std::logic_error when a name is declared twice.
+bool declare_module(std::string module, std::vector<std::string> names);
+/// The table an algorithm module exports: every algorithm it registered (lib/algorithms/module.cpp).
+struct AlgorithmModule {
+    std::vector<const AlgorithmInfo*> (*algorithms)();
+};
+
+/// Every registered algorithm, sorted by name (after loading every declared module: Failure when one
+/// cannot be loaded).
 std::vector<const AlgorithmInfo*> algorithms();
-/// The algorithm called `name`, or nullptr.
+/// The algorithm called `name` (loading its module first), or nullptr.
 const AlgorithmInfo* find_algorithm(const std::string& name);
 /// find_algorithm, or a UsageError naming the known ones.
 const AlgorithmInfo& require_algorithm(const std::string& name);
@@ -61,6 +72,10 @@ std::string describe_list(const std::vector<const AlgorithmInfo*>& infos, const 
 #define SLAMFUSE_CONCAT_(a, b) a##b
 #define SLAMFUSE_CONCAT(a, b) SLAMFUSE_CONCAT_(a, b)
 /// At namespace scope in the algorithm's .cpp: SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe(...));
+/// At namespace scope: SLAMFUSE_ALGORITHM_MODULE("algorithms-kiss", {"kiss"}); (declare_module).
+#define SLAMFUSE_ALGORITHM_MODULE(...)                                                                       \
+    [[maybe_unused]] static const bool SLAMFUSE_CONCAT(slamfuse_module_, __LINE__) =                         \
+        ::slamfuse::algorithm::declare_module(__VA_ARGS__)
 #define SLAMFUSE_REGISTER_ALGORITHM(...)                                                                     \
     [[maybe_unused]] static const bool SLAMFUSE_CONCAT(slamfuse_registered_, __LINE__) =                     \
         ::slamfuse::algorithm::register_algorithm(__VA_ARGS__)

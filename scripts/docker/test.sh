@@ -34,9 +34,9 @@ DOCKER_HOST=$("$here/dockerd-start.sh" "$dir/d")
 export DOCKER_HOST
 image=slamfuse-adapter:test
 "$here/build-image.sh" "$bin/slam-adapter" "$image" "$bin/fault-adapter" > /dev/null
-# slam-eval beside it, without a library it needs (and slam-adapter does not): it cannot load.
+# slam-convert beside it, without a library it needs (and slam-adapter does not): it cannot load.
 broken=slamfuse-adapter:broken
-LEAVE_OUT=librosbag_storage "$here/build-image.sh" "$bin/slam-adapter" "$broken" "$bin/slam-eval" > /dev/null
+LEAVE_OUT=libyaml-cpp "$here/build-image.sh" "$bin/slam-adapter" "$broken" "$bin/slam-convert" > /dev/null
 
 fails=0
 check() { # check NAME COMMAND...: runs it, counts a failure
@@ -106,8 +106,8 @@ reason = json.load(sys.stdin)["failure"]["reason"]
 sys.exit(0 if reason.startswith("did not start: ") and sys.argv[1] in reason else 1)' "$1"
 }
 check "an adapter missing a library in --image: exit 5 at once, the loader's words" \
-  expect_error 5 "did not start: adapter 'slam-eval' in a container of image '$broken' exited with status 127 before its handshake; its stderr: slam-eval: error while loading shared libraries: librosbag_storage" \
-  timeout 30 "$bin/slam-run" gt --image $broken --exec slam-eval -o "$dir/out.slf"
+  expect_error 5 "did not start: adapter 'slam-convert' in a container of image '$broken' exited with status 127 before its handshake; its stderr: slam-convert: error while loading shared libraries: libyaml-cpp" \
+  timeout 30 "$bin/slam-run" gt --image $broken --exec slam-convert -o "$dir/out.slf"
 check "  a complete output stream with the input and the event" complete_with "error while loading shared libraries"
 check "  its container is removed" no_leftover
 # (docker exec writes its "executable file not found" on stdout, where a stream was expected)

@@ -1,1 +1,1 @@
-target_sources(slam_algorithms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gt.cpp)
+target_sources(${SLAMFUSE_ALGORITHM_TARGET} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gt.cpp)
