@@ -7,6 +7,11 @@ loop), on the real trajectories in $SLAM_DATA. Writes tests/eval/reference_value
 
     /usr/bin/python3 tests/eval/reference_metrics.py [SLAM_DATA] > tests/eval/reference_values.json
 
+One case alone (TUM files, slam-eval's defaults: nearest stamps within 0.01 s, SE(3), RPE per frame), the
+whole-process baseline of scripts/bench-startup.sh:
+
+    /usr/bin/python3 tests/eval/reference_metrics.py --one GT EST
+
 Each case gives slam-eval arguments (paths relative to SLAM_DATA), the expected JSON values (`expect`,
 rotation angles by atan2 as docs/metrics.md defines them) and `evo_rotation`: the rotation metrics with
 evo's and the devkit's acos of the trace, the same on rotation matrices from quaternions but not on the
@@ -20,7 +25,8 @@ from decimal import Decimal
 
 import numpy as np
 
-DATA = sys.argv[1] if len(sys.argv) > 1 else os.environ.get("SLAM_DATA", "../shared/data")
+ONE = len(sys.argv) == 4 and sys.argv[1] == "--one"
+DATA = sys.argv[1] if len(sys.argv) > 1 and not ONE else os.environ.get("SLAM_DATA", "../shared/data")
 
 
 def ns(text):
@@ -427,5 +433,14 @@ def main():
     sys.stdout.write("\n")
 
 
+def one(gt, est):
+    c = case("one", gt, est, read_tum(gt), read_tum(est))
+    json.dump(c["expect"], sys.stdout, indent=1)
+    sys.stdout.write("\n")
+
+
 if __name__ == "__main__":
-    main()
+    if ONE:
+        one(sys.argv[2], sys.argv[3])
+    else:
+        main()

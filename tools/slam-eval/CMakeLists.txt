@@ -6,3 +6,6 @@ target_link_libraries(slam-eval PRIVATE slam_cli slam_eval slam_bag)
 # In-process timings for scripts/bench-eval.sh (not installed).
 add_executable(slam-eval-bench bench.cpp)
 target_link_libraries(slam-eval-bench PRIVATE slam_eval)
+# In-process parse time per line against a plain std::from_chars loop (scripts/bench-startup.sh).
+add_executable(trajectory-parse-bench parse_bench.cpp)
+target_link_libraries(trajectory-parse-bench PRIVATE slam_geometry)
