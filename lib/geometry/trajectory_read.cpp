@@ -11,13 +11,21 @@ namespace {
 
 __extension__ typedef __int128 Int128;
 
+/// The whole file, read in one call into a string of its size (no regrowth).
 std::string read_text(const std::string& path) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) throw TrajectoryError(path + ": cannot open");
     std::string text;
-    char block[1 << 16];
-    for (std::size_t n; (n = std::fread(block, 1, sizeof block, file)) > 0;)
-        text.append(block, n);
+    if (std::fseek(file, 0, SEEK_END) == 0) {
+        const long size = std::ftell(file);
+        std::rewind(file);
+        if (size > 0) text.resize(static_cast<std::size_t>(size));
+    }
+    std::size_t n = std::fread(text.data(), 1, text.size(), file);
+    text.resize(n);
+    char block[1 << 12]; // a file that grew, or a stream without a size
+    for (std::size_t more; (more = std::fread(block, 1, sizeof block, file)) > 0;)
+        text.append(block, more);
     const bool failed = std::ferror(file);
     std::fclose(file);
     if (failed) throw TrajectoryError(path + ": cannot read");
