@@ -52,7 +52,7 @@ TEST_CASE("orb rgbd: teddy darkened over frames 60-89 is lost at 60 and relocali
                      "frames": {"ranges": [[60, 89]]},
                      "perturb": [{"kind": "brightness", "delta": -250}]}]})";
     }
-    const std::string& clean = converted("tum '" + data_dir() + "/tum/rgbd_dataset_freiburg3_teddy'");
+    const std::string& clean = converted("tum '" + data_dir("tum/rgbd_dataset_freiburg3_teddy") + "'");
     const Run fuzz =
         sh(bin("slam-fuzz") + " -c '" + dir + "/dark.json' < '" + clean + "' > '" + dir + "/dark.slam'");
     REQUIRE_MESSAGE(fuzz.exit_code == 0, fuzz.err);

@@ -20,7 +20,7 @@ namespace {
 
 /// The colour images of the teddy slice, in rgb.txt's order, as gray.
 std::vector<std::string> teddy_images() {
-    const std::string dir = slamfuse::test::data_dir() + "/tum/rgbd_dataset_freiburg3_teddy/";
+    const std::string dir = slamfuse::test::data_dir("tum/rgbd_dataset_freiburg3_teddy") + "/";
     std::ifstream in(dir + "rgb.txt");
     std::vector<std::string> files;
     for (std::string line; std::getline(in, line);) {

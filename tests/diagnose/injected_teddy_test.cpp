@@ -20,7 +20,7 @@ std::size_t index_of(const nlohmann::json& metrics, const std::string& name) {
 TEST_CASE("diagnose: teddy darkened at frames 60-89 makes orb lose track: the brightness perturbation is the "
           "cause") {
     const InjectedRun injected(
-        "tum " + data_dir() + "/tum/rgbd_dataset_freiburg3_teddy",
+        "tum " + data_dir("tum/rgbd_dataset_freiburg3_teddy"),
         R"({"schema": "slamfuse.fuzz/1", "rules": [{"name": "dark", "kinds": ["camera"],
               "frames": {"ranges": [[60, 89]]}, "perturb": [{"kind": "brightness", "delta": -250}]}]})",
         "orb");
