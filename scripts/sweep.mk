@@ -70,4 +70,4 @@ collect:
 	$(PYTHON) $(SWEEP_DIR)/report.py $(OUT)
 
 clean-results:
-	rm -rf $(OUT)/cells $(OUT)/results.csv $(OUT)/summary.csv $(OUT)/breakpoints.csv $(OUT)/report.html $(OUT)/plots $(OUT)/ran.log
+	rm -rf $(OUT)/cells $(OUT)/results.csv $(OUT)/summary.csv $(OUT)/breakpoints.csv $(OUT)/report.html $(OUT)/plots $(OUT)/ran.log $(OUT)/not-recorded.log

@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <exception>
 #include <fcntl.h>
+#include <system_error>
 #include <unistd.h>
 
 namespace slamfuse::cli {
@@ -45,16 +47,36 @@ int open_input(const std::string& path, bool force) {
     return fd;
 }
 
-int open_output(const std::string& path, bool force) {
-    int fd = STDOUT_FILENO;
-    if (path != "-") {
-        fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        if (fd < 0) throw Failure("cannot create " + path + ": " + std::strerror(errno));
-    }
-    if (!force && ::isatty(fd))
+Output::Output(const std::string& path, bool force) : fd_(STDOUT_FILENO) {
+    if (!force && path == "-" && ::isatty(fd_))
         throw UsageError(
             "refusing to write a binary stream to a terminal: redirect it, give -o FILE, or --force");
-    return fd;
+    if (path == "-") return;
+    try {
+        file_.emplace(path);
+    } catch (const std::system_error& e) {
+        throw Failure(e.what());
+    }
+    fd_ = file_->fd();
+    cleanup_.emplace([this] { file_->discard(); });
+}
+
+Output::~Output() {
+    cleanup_.reset();
+    if (!file_ || committed_ || std::uncaught_exceptions() == 0) return;
+    const std::string partial = file_->path() + ".partial";
+    if (::rename(file_->temporary().c_str(), partial.c_str()) == 0)
+        note("the incomplete output is kept as " + partial);
+}
+
+void Output::commit() {
+    if (!file_) return;
+    try {
+        file_->commit();
+        committed_ = true;
+    } catch (const std::system_error& e) {
+        throw Failure(e.what());
+    }
 }
 
 namespace {

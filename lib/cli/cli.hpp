@@ -1,9 +1,12 @@
 #pragma once
 // Behaviour every slamfuse tool shares: errors, exit codes, terminal guards, inputs and outputs.
+#include "cli/interrupt.hpp"
 #include "errors/errors.hpp"
+#include "stream/output_file.hpp"
 #include "stream/records.hpp"
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -21,8 +24,25 @@ std::string_view tool_name();
 
 /// "-" is stdin; else the file is opened. A terminal is refused unless `force`.
 int open_input(const std::string& path, bool force);
-/// "-" is stdout; else the file is created. A terminal is refused unless `force`.
-int open_output(const std::string& path, bool force);
+/// A tool's output: "-" is stdout; else a stream::OutputFile, which appears under its name only at
+/// commit(). An error before keeps what was written as PATH.partial (nothing is lost, nothing looks
+/// like a result); an interrupting signal removes it. A terminal is refused unless `force`.
+class Output {
+  public:
+    Output(const std::string& path, bool force);
+    ~Output();
+    Output(const Output&) = delete;
+    Output& operator=(const Output&) = delete;
+    int fd() const { return fd_; }
+    /// Call once the last byte is written (for a stream: after its end record).
+    void commit();
+
+  private:
+    std::optional<stream::OutputFile> file_;
+    std::optional<InterruptCleanup> cleanup_;
+    int fd_ = -1;
+    bool committed_ = false;
+};
 
 /// Prints "<tool>: warning: <message>" on stderr.
 void warn(const std::string& message);

@@ -1,21 +1,10 @@
 #include "diagnose/report.hpp"
+#include "stream/output_file.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace slamfuse::diagnose {
-
-namespace {
-
-void write_text(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": cannot write");
-}
-
-} // namespace
 
 Written write_outputs(const std::string& dir, const RunData& run, const Diagnosis& d, const Config& c,
                       const OutputConfig& o) {
@@ -23,6 +12,8 @@ Written write_outputs(const std::string& dir, const RunData& run, const Diagnosi
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir))
         throw std::runtime_error(dir + ": cannot create the output folder");
+    // report.html, written last, marks a finished folder: an earlier run's goes first.
+    std::filesystem::remove(dir + "/report.html", ec);
     Written w;
     // Plots and LiDAR top views need gnuplot; without it the rest is still written.
     try {
@@ -35,8 +26,8 @@ Written write_outputs(const std::string& dir, const RunData& run, const Diagnosi
     } catch (const std::runtime_error& e) {
         w.warnings.push_back(std::string("no thumbnails: ") + e.what());
     }
-    write_text(dir + "/diagnosis.json", diagnosis_json(run, d, c, w));
-    write_text(dir + "/report.html", report_html(dir, run, d, w));
+    stream::write_file(dir + "/diagnosis.json", diagnosis_json(run, d, c, w));
+    stream::write_file(dir + "/report.html", report_html(dir, run, d, w));
     return w;
 }
 

@@ -3,8 +3,10 @@
 #include "errors/errors.hpp"
 #include "stream/error.hpp"
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 namespace slamfuse {
@@ -17,7 +19,14 @@ int report_errors(std::string_view tool, const std::function<int()>& body) {
     };
     try {
         const int code = body();
-        std::fflush(stdout);
+        // What a tool printed must have reached its file (a full disk is a failure, not exit 0). errno is
+        // that of the failed write, also when the tool flushed itself (nothing since has failed).
+        if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+            if (errno == EPIPE) return kOk;
+            const std::string reason = errno ? std::strerror(errno) : "write error";
+            print(("cannot write the standard output: " + reason).c_str());
+            return kFailure;
+        }
         return code;
     } catch (const stream::BrokenPipe&) {
         return kOk;

@@ -1,10 +1,10 @@
 // JSON, table and CSV output of a Summary.
 #include "eval/summary.hpp"
 #include "geometry/trajectory_io.hpp"
+#include "stream/output_file.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -168,8 +168,7 @@ std::string to_table(const Summary& s) {
 }
 
 void write_frames_csv(const std::string& path, const std::vector<FrameRow>& rows) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw std::runtime_error(path + ": cannot create");
+    std::ostringstream out;
     std::set<std::string> names;
     for (const auto& r : rows)
         for (const auto& [k, v] : r.inputs)
@@ -191,8 +190,7 @@ void write_frames_csv(const std::string& path, const std::vector<FrameRow>& rows
             if (c == ',' || c == '"' || c == '\n') c = ' ';
         out << ',' << p << ',' << cell(r.compute_ms) << '\n';
     }
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
+    stream::write_file(path, out.str()); // std::system_error, a std::runtime_error
 }
 
 } // namespace slamfuse::eval

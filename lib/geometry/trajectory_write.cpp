@@ -1,9 +1,11 @@
 #include "geometry/trajectory_io.hpp"
+#include "stream/output_file.hpp"
 
 #include <charconv>
 #include <cstdlib>
-#include <fstream>
 #include <ostream>
+#include <sstream>
+#include <system_error>
 
 namespace slamfuse::geometry {
 
@@ -77,8 +79,7 @@ void write_euroc(std::ostream& out, const Trajectory& t) {
 
 void write_trajectory(const std::string& path, const Trajectory& t, TrajectoryFormat format,
                       const std::string& times_path) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw TrajectoryError(path + ": cannot create");
+    std::ostringstream out, times;
     switch (format) {
     case TrajectoryFormat::Tum:
         write_tum(out, t);
@@ -87,20 +88,17 @@ void write_trajectory(const std::string& path, const Trajectory& t, TrajectoryFo
         write_euroc(out, t);
         break;
     case TrajectoryFormat::Kitti:
-        if (!times_path.empty()) {
-            std::ofstream times(times_path, std::ios::binary);
-            if (!times) throw TrajectoryError(times_path + ": cannot create");
-            write_kitti(out, t, &times);
-            if (!times) throw TrajectoryError(times_path + ": write failed");
-        } else {
-            write_kitti(out, t);
-        }
+        write_kitti(out, t, times_path.empty() ? nullptr : &times);
         break;
     case TrajectoryFormat::Auto:
         throw TrajectoryError("write_trajectory: name a format");
     }
-    out.flush();
-    if (!out) throw TrajectoryError(path + ": write failed");
+    try { // each file appears only when complete, the times first
+        if (!times_path.empty()) stream::write_file(times_path, times.str());
+        stream::write_file(path, out.str());
+    } catch (const std::system_error& e) {
+        throw TrajectoryError(e.what());
+    }
 }
 
 } // namespace slamfuse::geometry

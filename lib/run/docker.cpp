@@ -4,7 +4,13 @@
 #include "run/process.hpp"
 #include "run/runner.hpp"
 
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
+#include <fstream>
+#include <sys/wait.h>
+#include <system_error>
 #include <unistd.h>
 
 namespace slamfuse::run {
@@ -41,7 +47,30 @@ void check_daemon() {
     }
 }
 
+std::string host_name() {
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    std::string name = host;
+    for (char& c : name) // a container name is [a-zA-Z0-9][a-zA-Z0-9_.-]*
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') c = '-';
+    return name.empty() ? "host" : name.substr(0, 40);
+}
+
+/// Waits for "done" on its stdin; anything else (the pipe ended: we were killed) removes the container.
+std::vector<std::string> guard_command(const std::string& name) {
+    return {"sh", "-c", "read word; [ \"$word\" = done ] || exec \"$0\" rm -f \"$1\"", docker_program(),
+            name};
+}
+
 } // namespace
+
+std::string unique_container_name() {
+    unsigned long long random = 0;
+    std::ifstream("/dev/urandom", std::ios::binary).read(reinterpret_cast<char*>(&random), sizeof random);
+    char suffix[40];
+    std::snprintf(suffix, sizeof suffix, "-%ld-%016llx", static_cast<long>(::getpid()), random);
+    return "slamfuse-run-" + host_name() + suffix;
+}
 
 std::string docker_program() {
     const char* program = std::getenv("SLAMFUSE_DOCKER");
@@ -66,8 +95,32 @@ RunContainer::RunContainer(const std::string& image, const std::vector<std::stri
     if (docker({"image", "inspect", "--format", "{{.Id}}", image}).status != 0)
         cannot("no image '" + image +
                "' in the local docker (slam-run never pulls: build, load or import it first)");
-    name_ = "slamfuse-run-" + std::to_string(::getpid());
-    std::vector<std::string> args{"run", "-d", "--network", "none", "--pull", "never", "--name", name_};
+    name_ = unique_container_name();
+    // The guard first: from here on, however slam-run ends, the container goes.
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) cannot("cannot make a pipe for the container's guard");
+    try {
+        guard_pid_ = spawn_detached(guard_command(name_), fds[0]);
+    } catch (const std::system_error& e) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        cannot(std::string("cannot start the container's guard: ") + e.what());
+    }
+    ::close(fds[0]);
+    guard_pipe_ = fds[1];
+    std::vector<std::string> args{"run",
+                                  "-d",
+                                  "--rm",
+                                  "--network",
+                                  "none",
+                                  "--pull",
+                                  "never",
+                                  "--name",
+                                  name_,
+                                  "--label",
+                                  "slamfuse.run=" + name_,
+                                  "--label",
+                                  "slamfuse.host=" + host_name()};
     for (const std::string& m : mounts) {
         args.push_back("-v");
         args.push_back(m);
@@ -75,22 +128,32 @@ RunContainer::RunContainer(const std::string& image, const std::vector<std::stri
     args.push_back(image);
     const Captured run = docker(args);
     if (run.status != 0) {
-        docker({"rm", "-f", name_});
+        remove();
         cannot("cannot start a container from image '" + image + "': " + first_line(run.err));
     }
     const Captured state =
         docker({"inspect", "--type", "container", "--format", "{{.State.Running}}", name_});
     if (state.out.substr(0, 4) != "true") {
-        docker({"rm", "-f", name_});
+        remove();
         cannot("the container of image '" + image +
                "' stopped at once: its default command must keep it running (e.g. slam-adapter --idle)");
     }
 }
 
 RunContainer::~RunContainer() {
+    remove();
+}
+
+void RunContainer::remove() noexcept {
+    if (removed_.exchange(true)) return;
     try {
         docker({"rm", "-f", name_});
     } catch (...) {
+    }
+    if (guard_pipe_ >= 0) {
+        [[maybe_unused]] const ssize_t n = ::write(guard_pipe_, "done\n", 5);
+        ::close(guard_pipe_);
+        ::waitpid(guard_pid_, nullptr, 0);
     }
 }
 

@@ -2,6 +2,7 @@
 // Running an adapter inside a container: `docker exec -i` into a running one, or one created from an
 // image for the run (`docker run -d --network none`, the given folders bind-mounted) and removed after it.
 // Every docker problem becomes one clear Failure(kCannotStart).
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -16,19 +17,31 @@ void check_container(const std::string& name);
 /// `docker exec -i NAME ARGV...` (never -t: a terminal would mangle the binary stream).
 std::vector<std::string> exec_command(const std::string& container, const std::vector<std::string>& argv);
 
-/// A container created from `image` for one run; the destructor removes it (also after a failure).
-/// The image's default command must keep it alive (`slam-adapter --idle` does).
+/// A name no other run shares, also across hosts and PID namespaces on one daemon:
+/// "slamfuse-run-HOST-PID-RANDOM" (RANDOM: 64 bits of /dev/urandom, in hex).
+std::string unique_container_name();
+
+/// A container created from `image` for one run (`--rm`, labelled slamfuse.run=NAME and
+/// slamfuse.host=HOST), removed by remove() or the destructor (also after a failure). A guard process in
+/// a session of its own waits on a pipe from us and removes the container when the pipe ends without a
+/// word, so that it goes also when slam-run is killed (SIGKILL) or its process group is. The image's
+/// default command must keep it alive (`slam-adapter --idle` does).
 class RunContainer {
   public:
     /// `mounts`: "HOST_DIR:CONTAINER_DIR[:ro]" bind mounts (the algorithm's volume, a shared folder).
     RunContainer(const std::string& image, const std::vector<std::string>& mounts);
-    ~RunContainer();
+    ~RunContainer(); // remove()
     RunContainer(const RunContainer&) = delete;
     RunContainer& operator=(const RunContainer&) = delete;
     const std::string& name() const { return name_; }
+    /// `docker rm -f`, then the guard is told it is done. Once; safe from another thread.
+    void remove() noexcept;
 
   private:
     std::string name_;
+    int guard_pipe_ = -1;
+    int guard_pid_ = -1;
+    std::atomic<bool> removed_{false};
 };
 
 } // namespace slamfuse::run

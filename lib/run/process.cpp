@@ -25,8 +25,9 @@ void make_pipe(int fds[2]) {
     if (pipe2(fds, O_CLOEXEC) != 0) fail("pipe");
 }
 
-/// posix_spawnp with the child's stdin/stdout/stderr taken from the given fds (-1: inherit).
-pid_t spawn(const std::vector<std::string>& argv, int in, int out, int err) {
+/// posix_spawnp with the child's stdin/stdout/stderr taken from the given fds (-1: inherit), in a process
+/// group of its own, or with `session`, in a session of its own.
+pid_t spawn(const std::vector<std::string>& argv, int in, int out, int err, bool session = false) {
     if (argv.empty()) throw std::invalid_argument("empty command");
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -40,7 +41,8 @@ pid_t spawn(const std::vector<std::string>& argv, int in, int out, int err) {
     sigemptyset(&defaults);
     sigaddset(&defaults, SIGPIPE); // we ignore SIGPIPE; the child gets the default back
     posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+    posix_spawnattr_setflags(&attr,
+                             (session ? POSIX_SPAWN_SETSID : POSIX_SPAWN_SETPGROUP) | POSIX_SPAWN_SETSIGDEF);
     std::vector<char*> args;
     for (const std::string& a : argv)
         args.push_back(const_cast<char*>(a.c_str()));
@@ -57,6 +59,13 @@ pid_t spawn(const std::vector<std::string>& argv, int in, int out, int err) {
 }
 
 } // namespace
+
+pid_t spawn_detached(const std::vector<std::string>& argv, int in) {
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    const pid_t pid = spawn(argv, in, null, null, true);
+    if (null >= 0) ::close(null);
+    return pid;
+}
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, ChildOptions options) {
     int fds[6] = {-1, -1, -1, -1, -1, -1}; // to the child, from it, its stderr

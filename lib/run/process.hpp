@@ -61,6 +61,11 @@ class ChildProcess {
 /// The words of a command line, split like a POSIX shell does for plain words and '...'/"..." quotes.
 std::vector<std::string> split_command(const std::string& command);
 
+/// Starts `argv` in a session of its own (so that it outlives us, and signals to our process group
+/// miss it), stdin from `in`, stdout and stderr to /dev/null; the caller reaps it. Throws
+/// std::system_error.
+pid_t spawn_detached(const std::vector<std::string>& argv, int in);
+
 /// Runs a command to completion and captures stdout and stderr (for short docker queries).
 struct Captured {
     int status = -1; // exit status, or -1 if it could not run / was killed

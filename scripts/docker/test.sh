@@ -115,4 +115,66 @@ check "a missing adapter program in --container: exit 5 at once, docker exec's s
   expect_error 5 "did not start: adapter 'no-such-adapter' in container '$box' exited with status 126 before its handshake (its output: bad magic" \
   timeout 30 "$bin/slam-run" gt --container $box --exec no-such-adapter -o "$dir/out.slf"
 check "  a complete output stream with the input and the event" complete_with "no-such-adapter"
+
+# Container names and removal (issue 21): runs whose input is held open on a FIFO (the container is made
+# before the first byte is read), so that the containers can be seen, and slam-run signalled, mid-run.
+held() { # held NAME COMMAND...: starts COMMAND reading $dir/NAME.fifo (held open on fd 7 or 8) in the background
+  rm -f "$dir/$1.fifo" && mkfifo "$dir/$1.fifo"
+  "${@:2}" < "$dir/$1.fifo" > "$dir/$1.slf" 2> "$dir/$1.err" &
+}
+containers() { docker ps -a --filter label=slamfuse.run --format '{{.Names}}' | sort; }
+wait_containers() { # wait_containers N: until N containers of slam-run exist (10 s at most)
+  for _ in $(seq 1 50); do [ "$(containers | wc -l)" -ge "$1" ] && return 0; sleep 0.2; done
+  containers
+  return 1
+}
+gone_within() { # no container of slam-run within $1 s
+  for _ in $(seq 1 $(($1 * 5))); do no_leftover && return 0; sleep 0.2; done
+  docker ps -a --filter name=slamfuse-run-
+  return 1
+}
+# Two runs as PID 1 of two PID namespaces (two CI jobs, two nodes on one engine): the old name,
+# slamfuse-run-PID, was the same for both.
+held one unshare --pid --fork "$bin/slam-run" gt --param final=true --image $image
+exec 7> "$dir/one.fifo"
+held two unshare --pid --fork "$bin/slam-run" gt --param final=true --image $image
+exec 8> "$dir/two.fifo"
+check "two --image runs in two PID namespaces at once: two containers" wait_containers 2
+names=$(containers)
+echo "  $(tr '\n' ' ' <<< "$names")"
+check "  distinct names: slamfuse-run-HOST-1-RANDOM (PID 1 in both)" bash -c '
+  [ "$(wc -l <<< "$1")" = 2 ] && [ "$(grep -c -E "^slamfuse-run-[A-Za-z0-9_.-]+-1-[0-9a-f]{16}$" <<< "$1")" = 2 ]' _ "$names"
+cat "$dir/in.slf" >&7 && exec 7>&-
+cat "$dir/in.slf" >&8 && exec 8>&-
+wait
+check "  both give the in-process poses" bash -c "$(declare -f same_poses); dir='$dir' here='$here'; same_poses '$dir/local.slf' '$dir/one.slf' && same_poses '$dir/local.slf' '$dir/two.slf'"
+check "  both containers are removed" no_leftover
+check "an adapter crash in --image: exit 4" \
+  expect_error 4 "the algorithm failed" "$bin/slam-run" --image $image --exec "fault-adapter" --param mode=segv --param at=3
+check "  its container is removed" no_leftover
+check "a hung adapter in --image: --frame-timeout ends it, exit 4" \
+  expect_error 4 "no answer within 1" "$bin/slam-run" --image $image --exec "fault-adapter" --param mode=hang --param at=3 --frame-timeout 1
+check "  its container is removed" no_leftover
+for sig in TERM HUP; do # (SIGINT the same; a background job of a script ignores it, and so does slam-run then)
+  held sig "$bin/slam-run" gt --image $image -o "$dir/sig-out.slf"
+  pid=$!
+  exec 7> "$dir/sig.fifo"
+  check "slam-run --image stopped by SIG$sig mid-run" wait_containers 1
+  kill -$sig $pid
+  code=0 && wait $pid || code=$?
+  exec 7>&-
+  check "  it ends by the signal (exit $code)" test "$code" = $((128 + $(kill -l $sig)))
+  check "  its container is removed before it ends" no_leftover
+  check "  no shared folder and no output file or temporary (-o) left" bash -c "$(declare -f no_shm_left); dir='$dir'; no_shm_left &&
+    [ ! -e '$dir/sig-out.slf' ] && ! compgen -G '$dir/.sig-out.slf.tmp-*' > /dev/null"
+done
+held kill "$bin/slam-run" gt --image $image -o "$dir/killed.slf"
+pid=$!
+exec 7> "$dir/kill.fifo"
+check "slam-run --image killed with SIGKILL mid-run" wait_containers 1
+kill -KILL $pid
+wait $pid || true
+exec 7>&-
+check "  its guard removes the container within 10 s" gone_within 10
+check "  no file named by -o (only its hidden temporary)" bash -c "[ ! -e '$dir/killed.slf' ] && compgen -G '$dir/.killed.slf.tmp-*' > /dev/null"
 [ "$fails" = 0 ] && echo "test-docker: all passed" || { echo "test-docker: $fails failed"; exit 1; }

@@ -63,7 +63,20 @@ def fmt(v):
     return "%.9g" % v if isinstance(v, float) else str(v)
 
 
-def cell_row(spec, cell, cell_dir):
+def not_recorded(out):
+    """The last reason each cell's attempt was not recorded (run-cell.sh: killed, disk full), by cell."""
+    reasons = {}
+    try:
+        with open(os.path.join(out, "not-recorded.log"), errors="replace") as f:
+            for line in f:
+                cell, _, rest = line.rstrip("\n").partition(" ")
+                reasons[cell] = rest.partition(" ")[2]
+    except OSError:
+        pass
+    return reasons
+
+
+def cell_row(spec, cell, cell_dir, reasons):
     row = {k: "" for k in RESULT_COLUMNS}
     row.update(sweep=spec["name"], cell=cell["id"], algorithm=cell["algorithm"], dataset=cell["dataset"],
                perturbation=cell["perturbation"], param=cell["param"], value=cell["value"], repeat=cell["repeat"],
@@ -71,6 +84,8 @@ def cell_row(spec, cell, cell_dir):
     done_path = os.path.join(cell_dir, "done")
     if not os.path.exists(done_path):
         row.update(status="missing")
+        if cell["id"] in reasons:
+            row.update(why="last attempt not recorded: " + reasons[cell["id"]])
         return row
     done = read_done(done_path)
     for key in ("fuzz_rc", "run_rc", "eval_rc", "wall_s", "host", "slurm_job"):
@@ -179,7 +194,7 @@ def breakpoints(summary, identity):
 
 
 def write_csv(path, columns, rows):
-    tmp = path + ".tmp"
+    tmp = "%s.tmp-%d" % (path, os.getpid())
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
         w.writeheader()
@@ -195,12 +210,14 @@ def main(argv):
     out = argv[1]
     with open(os.path.join(out, "sweep.json")) as f:
         spec = json.load(f)
-    rows = [cell_row(spec, c, os.path.join(out, "cells", c["id"])) for c in sweeplib.cells(spec)]
+    reasons = not_recorded(out)
+    rows = [cell_row(spec, c, os.path.join(out, "cells", c["id"]), reasons) for c in sweeplib.cells(spec)]
     summary = summarise(rows)
-    write_csv(os.path.join(out, "results.csv"), RESULT_COLUMNS, rows)
     write_csv(os.path.join(out, "summary.csv"), SUMMARY_COLUMNS, summary)
     write_csv(os.path.join(out, "breakpoints.csv"), BREAKPOINT_COLUMNS,
               breakpoints(summary, spec["perturbation"].get("identity")))
+    # results.csv last: it is Make's target, so a killed aggregation is redone on the next run.
+    write_csv(os.path.join(out, "results.csv"), RESULT_COLUMNS, rows)
     missing = sum(1 for r in rows if r["status"] == "missing")
     failed = sum(1 for r in rows if r["status"] == "failed")
     print("sweep %s: %d cells, %d failed, %d missing -> %s" % (spec["name"], len(rows), failed, missing,

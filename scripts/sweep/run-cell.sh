@@ -7,6 +7,11 @@
 # (key=value lines: exit codes, wall time, host): a failing pipeline is a result, never an error of this
 # script. The tools and their flags come from the environment that scripts/sweep.mk exports.
 # A cell that another sweep on the same OUT is running (it holds CELL_DIR/.lock) is refused: exit 75.
+# A cell is recorded only from one whole attempt: when a tool was killed from outside (SIGKILL, SIGTERM,
+# SIGINT, SIGHUP) the cell is left without `done` (exit 75), and when its folder has no room for its
+# results (a tool says ENOSPC/EDQUOT, or under 64 KiB are free after a failure) it is reported and left
+# without `done` too (exit 74); either way the next run of the sweep runs it again. Leftovers of a killed
+# attempt (hidden .NAME.tmp-PID-RANDOM temporaries, NAME.partial, done.tmp) are removed first.
 set -u
 cell=$1 data=$2
 : "${SWEEP_FUZZ:?}" "${SWEEP_RUN:?}" "${SWEEP_EVAL:?}"
@@ -32,8 +37,10 @@ esac
 algo='' stage=''
 . "$cell/cell.env" # algo=..., stage=... (written by expand.py)
 mapfile -t args <"$cell/args"
-rm -f "$cell/done" "$cell/eval.json"
-echo "$id" >>"$(dirname "$(dirname "$cell")")/ran.log"
+out=$(dirname "$(dirname "$cell")")
+rm -f "$cell/done" "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf" "$cell"/*.partial "$cell"/.*.tmp-*
+attempt=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
+echo "$id $attempt" >>"$out/ran.log"
 start=$(date +%s.%N)
 fuzz_rc=0 run_rc=0 eval_rc=0
 if [ "$stage" = output ]; then
@@ -52,6 +59,24 @@ else
     fuzz_rc=${codes[0]} run_rc=${codes[1]} eval_rc=${codes[2]}
 fi
 end=$(date +%s.%N)
+
+not_recorded() { # not_recorded CODE WHY: the cell stays without `done`, and says why
+    rm -f "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf"
+    echo "sweep: error: cell $id was not recorded: $2; it runs again when the sweep is run again" >&2
+    echo "$id $attempt $2" >>"$out/not-recorded.log" 2>/dev/null
+    exit "$1"
+}
+for tool_rc in "fuzz $fuzz_rc" "run $run_rc" "eval $eval_rc"; do
+    set -- $tool_rc
+    case $2 in
+    129 | 130 | 137 | 143) not_recorded 75 "slam-$1 was killed by signal $(($2 - 128)) (SIG$(kill -l "$2"))" ;;
+    esac
+done
+full=$(grep -l -E 'No space left on device|Disk quota exceeded' "$cell"/*.err 2>/dev/null | head -n 1)
+[ -n "$full" ] && not_recorded 74 "no space left in $cell ($(basename "$full"): $(grep -h -m1 -E 'No space left|Disk quota' "$full"))"
+free=$(df -P -B1 "$cell" 2>/dev/null | awk 'NR == 2 { print $4 }')
+[ "$fuzz_rc$run_rc$eval_rc" != 000 ] && [ -n "$free" ] && [ "$free" -lt 65536 ] &&
+    not_recorded 74 "no space left in $cell ($free bytes free after a failed pipeline)"
 {
     echo "fuzz_rc=$fuzz_rc"
     echo "run_rc=$run_rc"
@@ -59,5 +84,6 @@ end=$(date +%s.%N)
     echo "wall_s=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }')"
     echo "host=$(hostname)"
     echo "slurm_job=${SLURM_ARRAY_JOB_ID:-}${SLURM_ARRAY_TASK_ID:+_$SLURM_ARRAY_TASK_ID}"
-} >"$cell/done.tmp"
+    echo "attempt=$attempt"
+} >"$cell/done.tmp" && sync "$cell/done.tmp" || not_recorded 74 "cannot write $cell/done.tmp (no space left?)"
 mv "$cell/done.tmp" "$cell/done"

@@ -2,10 +2,15 @@
 #include "stream/error.hpp"
 #include "support.hpp"
 
+#include <algorithm>
 #include <doctest/doctest.h>
 #include <fcntl.h>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <system_error>
 #include <unistd.h>
+#include <vector>
 
 using namespace slamfuse;
 
@@ -23,16 +28,73 @@ TEST_CASE("every kind of error maps to its documented exit code") {
 
 TEST_CASE("inputs and outputs: '-' is the standard stream, files are opened, missing files are failures") {
     CHECK(cli::open_input("-", true) == STDIN_FILENO);
-    CHECK(cli::open_output("-", true) == STDOUT_FILENO);
+    CHECK(cli::Output("-", true).fd() == STDOUT_FILENO);
     CHECK_THROWS_AS(cli::open_input("/nonexistent/stream.slf", false), Failure);
-    CHECK_THROWS_AS(cli::open_output("/nonexistent/dir/out.slf", false), Failure);
-    const std::string path = test::temp_dir() + "/out.slf";
-    const int fd = cli::open_output(path, false);
-    CHECK(fd > 2);
-    ::close(fd);
-    const int in = cli::open_input(path, false);
-    CHECK(in > 2);
-    ::close(in);
+    CHECK_THROWS_AS(cli::Output("/nonexistent/dir/out.slf", false), Failure);
+}
+
+namespace {
+std::vector<std::string> names_in(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+std::string text_of(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+void put(int fd, const std::string& text) {
+    REQUIRE(::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()));
+}
+} // namespace
+
+TEST_CASE("an output file appears under its name only when committed; before, a hidden temporary beside it") {
+    const std::string dir = test::temp_dir() + "/outputs";
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/out.slf";
+    {
+        cli::Output out(path, false);
+        put(out.fd(), "first");
+        const auto names = names_in(dir);
+        REQUIRE(names.size() == 1);
+        // .out.slf.tmp-PID-RANDOM: hidden, beside the target, named after this process
+        CHECK(names[0].rfind(".out.slf.tmp-" + std::to_string(::getpid()) + "-", 0) == 0);
+        out.commit();
+        CHECK(names_in(dir) == std::vector<std::string>{"out.slf"});
+    }
+    CHECK(text_of(path) == "first");
+    { // not committed (the tool stopped without finishing): nothing changes, nothing is left
+        cli::Output out(path, false);
+        put(out.fd(), "second, unfinished");
+    }
+    CHECK(names_in(dir) == std::vector<std::string>{"out.slf"});
+    CHECK(text_of(path) == "first");
+    // an error while writing: what was written is kept as out.slf.partial, out.slf stays as it was
+    CHECK_THROWS_AS(
+        [&] {
+            cli::Output out(path, false);
+            put(out.fd(), "third, failed");
+            throw Failure("the dataset ended early");
+        }(),
+        Failure);
+    CHECK(names_in(dir) == std::vector<std::string>{"out.slf", "out.slf.partial"});
+    CHECK(text_of(path + ".partial") == "third, failed");
+    CHECK(text_of(path) == "first");
+}
+
+TEST_CASE(
+    "stream::write_file replaces a file whole, and a failed write leaves the old one and no temporary") {
+    const std::string dir = test::temp_dir() + "/write-file";
+    std::filesystem::create_directories(dir);
+    stream::write_file(dir + "/a.txt", "one\n");
+    stream::write_file(dir + "/a.txt", "two\n");
+    CHECK(text_of(dir + "/a.txt") == "two\n");
+    CHECK(names_in(dir) == std::vector<std::string>{"a.txt"});
+    const std::string missing = dir + "/no-such-folder/b.txt";
+    CHECK_THROWS_WITH_AS(stream::write_file(missing, "x"),
+                         doctest::Contains(("cannot create " + missing).c_str()), std::system_error);
 }
 
 TEST_CASE("provenance names the tool, its version and its arguments") {

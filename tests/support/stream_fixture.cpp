@@ -40,12 +40,14 @@ int main(int argc, char** argv) {
         stream::ReaderOptions ro;
         ro.allow_mmap = !no_mmap;
         if (*make) {
-            stream::Writer w(cli::open_output("-", io.force), {.payload_crc = !no_crc});
+            const cli::Output output("-", io.force);
+            stream::Writer w(output.fd(), {.payload_crc = !no_crc});
             spec.depth = !no_depth;
             test::write_sample(w, spec, !no_end);
         } else if (*forward) {
             stream::Reader r(cli::open_input("-", io.force), ro);
-            stream::Writer w(cli::open_output("-", io.force));
+            const cli::Output output("-", io.force);
+            stream::Writer w(output.fd());
             stream::StageOutput out(w, cli::provenance(argc, argv));
             stream::forward_all(r, out);
         } else if (*scan) {

@@ -32,7 +32,7 @@ finished=$(wc -l <"$out/first")
 ran_before=$(wc -l <"$out/ran.log")
 make -s -C "$root" -f scripts/sweep.mk SWEEP="$here/offset.json" OUT="$out" BIN="$bin" -j2 >"$out/second.log" 2>&1 ||
     { echo "the second run failed:" >&2; cat "$out/second.log" >&2; exit 1; }
-tail -n +$((ran_before + 1)) "$out/ran.log" | sort >"$out/second"
+tail -n +$((ran_before + 1)) "$out/ran.log" | cut -d' ' -f1 | sort >"$out/second"
 ls "$out/cells" | sort >"$out/all"
 cut -d' ' -f1 "$out/first" | xargs -n1 basename | sort >"$out/first-ids"
 comm -23 "$out/all" "$out/first-ids" >"$out/missing"

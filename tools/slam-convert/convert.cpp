@@ -6,11 +6,13 @@
 namespace slamfuse::convert_tool {
 
 int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader) {
-    stream::Writer writer(cli::open_output(io.output, io.force));
+    cli::Output file(io.output, io.force);
+    stream::Writer writer(file.fd());
     datasets::ConvertContext context{writer, cli::provenance(invocation.argc, invocation.argv)};
     const datasets::ConvertReport report =
         reader(context); // a DatasetError exits 1 (a UsageError 2), with no end record
     writer.finish();
+    file.commit();
     for (const std::string& w : report.warnings)
         cli::warn(w);
     return kOk;

@@ -97,14 +97,18 @@ eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
 eval::Summary stream_mode(const Options& o, const eval::StreamEvalConfig& c, const cli::StreamOptions& io,
                           int argc, char** argv) {
     stream::Reader reader(cli::open_input(io.input, io.force));
+    std::optional<cli::Output> file;
     std::unique_ptr<stream::Writer> writer;
     std::unique_ptr<stream::StageOutput> output;
     if (!o.emit.empty()) {
-        writer = std::make_unique<stream::Writer>(cli::open_output(o.emit, io.force));
+        file.emplace(o.emit, io.force);
+        writer = std::make_unique<stream::Writer>(file->fd());
         output = std::make_unique<stream::StageOutput>(*writer, cli::provenance(argc, argv));
     }
     try {
-        return eval::evaluate_stream(reader, c, output.get());
+        eval::Summary summary = eval::evaluate_stream(reader, c, output.get());
+        if (file) file->commit();
+        return summary;
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     } catch (const stream::StreamError&) {
@@ -164,8 +168,7 @@ int main(int argc, char** argv) {
         int code = 0;
         if (!cli::parse(app, argc, argv, code)) return code;
         const bool file = !o.gt.empty() || !o.est.empty();
-        if (file && (o.gt.empty() || o.est.empty()))
-            throw UsageError("file mode needs both --gt and --est");
+        if (file && (o.gt.empty() || o.est.empty())) throw UsageError("file mode needs both --gt and --est");
         if (file && !o.emit.empty()) throw UsageError("--emit-stream needs stream mode (no --gt/--est)");
         const eval::StreamEvalConfig config = config_of(o);
 

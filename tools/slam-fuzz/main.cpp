@@ -61,11 +61,13 @@ int fuzz_stream(const fuzz::Config& config, const cli::StreamOptions& io, bool e
         return kOk;
     }
 
-    stream::Writer writer(cli::open_output(io.output, io.force));
+    cli::Output file(io.output, io.force);
+    stream::Writer writer(file.fd());
     stream::StageOutput out(writer, cli::provenance(argc, argv));
     while (const stream::Record* record = reader.next())
         fuzzer.process(*record, reader, out);
     out.finish();
+    file.commit();
     for (const auto& name : fuzzer.unmatched_sensor_names(reader.sensors()))
         cli::warn("no sensor named \"" + name + "\" in the stream; its rules did nothing");
     return kOk;

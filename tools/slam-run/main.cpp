@@ -10,6 +10,7 @@
 #include "stream/stage.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 using namespace slamfuse;
@@ -78,6 +79,13 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     run::RunnerFactory make;
     std::optional<run::TempFolder> shm_folder;  // a fresh shared folder for --image
     std::optional<run::RunContainer> container; // removed when this function ends, however it ends
+    // An interrupting signal (SIGINT, SIGTERM, SIGHUP) removes them before slam-run ends; after a SIGKILL
+    // the container's guard process removes it (lib/run/docker.hpp).
+    const cli::InterruptCleanup interrupted([&container, &shm_folder] {
+        if (container) container->remove();
+        std::error_code ignored;
+        if (shm_folder) std::filesystem::remove_all(shm_folder->path(), ignored);
+    });
     if (!external) {
         const algorithm::AlgorithmInfo& info = algorithm::require_algorithm(o.algorithm);
         const algorithm::ParamValues params = algorithm::resolve_params(info.params, given, info.name);
@@ -126,9 +134,11 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
 
     stream::Reader reader(cli::open_input(io.input, io.force));
     // The output drains on the writer's thread while the algorithm computes (docs/benchmarks.md).
-    stream::Writer writer(cli::open_output(io.output, io.force), {.background = true});
+    cli::Output file(io.output, io.force);
+    stream::Writer writer(file.fd(), {.background = true});
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
+    file.commit(); // the stream is complete, also after a failure of the algorithm
     if (!summary.start_failure.empty())
         throw Failure(summary.start_failure + "; the output stream is complete", summary.start_code);
     if (summary.failures > 0)

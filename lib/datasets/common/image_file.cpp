@@ -2,9 +2,12 @@
 
 #include "datasets/common/text.hpp"
 #include "stream/opencv.hpp"
+#include "stream/output_file.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <system_error>
+#include <vector>
 
 namespace slamfuse::datasets {
 namespace {
@@ -70,7 +73,13 @@ void write_png(const std::string& path, const stream::Image& image) {
         mat.convertTo(out, CV_16UC1, 1000.0); // mm
     else
         out = mat;
-    if (!cv::imwrite(path, out)) throw DatasetError(path + ": cannot write PNG");
+    std::vector<unsigned char> png;
+    if (!cv::imencode(".png", out, png)) throw DatasetError(path + ": cannot encode PNG");
+    try {
+        stream::write_file(path, {reinterpret_cast<const char*>(png.data()), png.size()});
+    } catch (const std::system_error& e) {
+        throw DatasetError(e.what());
+    }
 }
 
 } // namespace slamfuse::datasets
