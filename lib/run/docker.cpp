@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sys/wait.h>
 #include <system_error>
 #include <unistd.h>
@@ -56,10 +58,32 @@ std::string host_name() {
     return name.empty() ? "host" : name.substr(0, 40);
 }
 
-/// Waits for "done" on its stdin; anything else (the pipe ended: we were killed) removes the container.
-std::vector<std::string> guard_command(const std::string& name) {
-    return {"sh", "-c", "read word; [ \"$word\" = done ] || exec \"$0\" rm -f \"$1\"", docker_program(),
-            name};
+/// The names of the containers this process has made or is making.
+struct Live {
+    std::mutex mutex;
+    std::set<std::string> names;
+};
+Live& live() {
+    static Live* l = new Live; // never destroyed: a signal's clean-up may run at exit
+    return *l;
+}
+
+void remove_by_name(const std::string& name) noexcept {
+    try {
+        docker({"rm", "-f", name});
+    } catch (...) {
+    }
+}
+
+/// Waits for "done" on its stdin; anything else (the pipe ended: we were killed) removes the container,
+/// then the folder (if any).
+std::vector<std::string> guard_command(const std::string& name, const std::string& folder) {
+    return {"sh",
+            "-c",
+            "read word; [ \"$word\" = done ] || { \"$0\" rm -f \"$1\"; [ -z \"$2\" ] || rm -rf \"$2\"; }",
+            docker_program(),
+            name,
+            folder};
 }
 
 } // namespace
@@ -90,7 +114,8 @@ std::vector<std::string> exec_command(const std::string& container, const std::v
     return command;
 }
 
-RunContainer::RunContainer(const std::string& image, const std::vector<std::string>& mounts) {
+RunContainer::RunContainer(const std::string& image, const std::vector<std::string>& mounts,
+                           const std::string& guarded_folder) {
     check_daemon();
     if (docker({"image", "inspect", "--format", "{{.Id}}", image}).status != 0)
         cannot("no image '" + image +
@@ -100,7 +125,7 @@ RunContainer::RunContainer(const std::string& image, const std::vector<std::stri
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) cannot("cannot make a pipe for the container's guard");
     try {
-        guard_pid_ = spawn_detached(guard_command(name_), fds[0]);
+        guard_pid_ = spawn_detached(guard_command(name_, guarded_folder), fds[0]);
     } catch (const std::system_error& e) {
         ::close(fds[0]);
         ::close(fds[1]);
@@ -108,6 +133,10 @@ RunContainer::RunContainer(const std::string& image, const std::vector<std::stri
     }
     ::close(fds[0]);
     guard_pipe_ = fds[1];
+    {
+        const std::lock_guard lock(live().mutex);
+        live().names.insert(name_);
+    }
     std::vector<std::string> args{"run",
                                   "-d",
                                   "--rm",
@@ -144,11 +173,22 @@ RunContainer::~RunContainer() {
     remove();
 }
 
+void remove_run_containers() noexcept {
+    std::set<std::string> names;
+    {
+        const std::lock_guard lock(live().mutex);
+        names = live().names;
+    }
+    for (const std::string& name : names)
+        remove_by_name(name);
+}
+
 void RunContainer::remove() noexcept {
     if (removed_.exchange(true)) return;
-    try {
-        docker({"rm", "-f", name_});
-    } catch (...) {
+    remove_by_name(name_);
+    {
+        const std::lock_guard lock(live().mutex);
+        live().names.erase(name_);
     }
     if (guard_pipe_ >= 0) {
         [[maybe_unused]] const ssize_t n = ::write(guard_pipe_, "done\n", 5);

@@ -21,6 +21,10 @@ std::vector<std::string> exec_command(const std::string& container, const std::v
 /// "slamfuse-run-HOST-PID-RANDOM" (RANDOM: 64 bits of /dev/urandom, in hex).
 std::string unique_container_name();
 
+/// `docker rm -f` of every container that a RunContainer of this process has made or is making (for an
+/// interrupting signal's clean-up, from any thread; their guards then find nothing left to remove).
+void remove_run_containers() noexcept;
+
 /// A container created from `image` for one run (`--rm`, labelled slamfuse.run=NAME and
 /// slamfuse.host=HOST), removed by remove() or the destructor (also after a failure). A guard process in
 /// a session of its own waits on a pipe from us and removes the container when the pipe ends without a
@@ -28,8 +32,10 @@ std::string unique_container_name();
 /// default command must keep it alive (`slam-adapter --idle` does).
 class RunContainer {
   public:
-    /// `mounts`: "HOST_DIR:CONTAINER_DIR[:ro]" bind mounts (the algorithm's volume, a shared folder).
-    RunContainer(const std::string& image, const std::vector<std::string>& mounts);
+    /// `mounts`: "HOST_DIR:CONTAINER_DIR[:ro]" bind mounts (the algorithm's volume, a shared folder);
+    /// `guarded_folder`: a folder of ours (the shared one) that the guard also removes after a kill.
+    RunContainer(const std::string& image, const std::vector<std::string>& mounts,
+                 const std::string& guarded_folder = "");
     ~RunContainer(); // remove()
     RunContainer(const RunContainer&) = delete;
     RunContainer& operator=(const RunContainer&) = delete;

@@ -155,26 +155,36 @@ check "  its container is removed" no_leftover
 check "a hung adapter in --image: --frame-timeout ends it, exit 4" \
   expect_error 4 "no answer within 1" "$bin/slam-run" --image $image --exec "fault-adapter" --param mode=hang --param at=3 --frame-timeout 1
 check "  its container is removed" no_leftover
+mid_run() { # mid_run NAME: the file header goes in; until its container runs and its -o temporary exists
+  head -c 64 "$dir/in.slf" >&7
+  for _ in $(seq 1 50); do
+    [ -n "$(docker ps -q --filter label=slamfuse.run --filter status=running)" ] &&
+      compgen -G "$dir/.$1-out.slf.tmp-*" > /dev/null && return 0
+    sleep 0.2
+  done
+  return 1
+}
 for sig in TERM HUP; do # (SIGINT the same; a background job of a script ignores it, and so does slam-run then)
   held sig "$bin/slam-run" gt --image $image -o "$dir/sig-out.slf"
   pid=$!
   exec 7> "$dir/sig.fifo"
-  check "slam-run --image stopped by SIG$sig mid-run" wait_containers 1
+  check "slam-run --image -o FILE stopped by SIG$sig mid-run" mid_run sig
   kill -$sig $pid
-  code=0 && wait $pid || code=$?
+  code=0 && { wait $pid; } 2> /dev/null || code=$?
   exec 7>&-
   check "  it ends by the signal (exit $code)" test "$code" = $((128 + $(kill -l $sig)))
   check "  its container is removed before it ends" no_leftover
-  check "  no shared folder and no output file or temporary (-o) left" bash -c "$(declare -f no_shm_left); dir='$dir'; no_shm_left &&
+  check "  no shared folder, no FILE and no temporary left" bash -c "$(declare -f no_shm_left); dir='$dir'; no_shm_left &&
     [ ! -e '$dir/sig-out.slf' ] && ! compgen -G '$dir/.sig-out.slf.tmp-*' > /dev/null"
 done
-held kill "$bin/slam-run" gt --image $image -o "$dir/killed.slf"
+held kill "$bin/slam-run" gt --image $image -o "$dir/kill-out.slf"
 pid=$!
 exec 7> "$dir/kill.fifo"
-check "slam-run --image killed with SIGKILL mid-run" wait_containers 1
+check "slam-run --image -o FILE killed with SIGKILL mid-run" mid_run kill
 kill -KILL $pid
-wait $pid || true
+{ wait $pid; } 2> /dev/null || true
 exec 7>&-
 check "  its guard removes the container within 10 s" gone_within 10
-check "  no file named by -o (only its hidden temporary)" bash -c "[ ! -e '$dir/killed.slf' ] && compgen -G '$dir/.killed.slf.tmp-*' > /dev/null"
+check "  and the shared folder" no_shm_left
+check "  no FILE, only its hidden temporary" bash -c "[ ! -e '$dir/kill-out.slf' ] && compgen -G '$dir/.kill-out.slf.tmp-*' > /dev/null"
 [ "$fails" = 0 ] && echo "test-docker: all passed" || { echo "test-docker: $fails failed"; exit 1; }

@@ -34,7 +34,7 @@ exec 7>&-
 
 held
 kill -KILL "$pid"
-wait "$pid" || true
+{ wait "$pid"; } 2>/dev/null || true
 exec 7>&-
 [ ! -e "$dir/out.slf" ] || fail "SIGKILL left out.slf"
 compgen -G "$dir/.out.slf.tmp-$pid-*" >/dev/null || fail "SIGKILL: the hidden temporary is gone (expected it to stay)"

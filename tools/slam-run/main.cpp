@@ -79,10 +79,10 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     run::RunnerFactory make;
     std::optional<run::TempFolder> shm_folder;  // a fresh shared folder for --image
     std::optional<run::RunContainer> container; // removed when this function ends, however it ends
-    // An interrupting signal (SIGINT, SIGTERM, SIGHUP) removes them before slam-run ends; after a SIGKILL
-    // the container's guard process removes it (lib/run/docker.hpp).
-    const cli::InterruptCleanup interrupted([&container, &shm_folder] {
-        if (container) container->remove();
+    // An interrupting signal (SIGINT, SIGTERM, SIGHUP) removes them before slam-run ends, also a container
+    // being made; after a SIGKILL the container's guard process removes it (lib/run/docker.hpp).
+    const cli::InterruptCleanup interrupted([&shm_folder] {
+        run::remove_run_containers();
         std::error_code ignored;
         if (shm_folder) std::filesystem::remove_all(shm_folder->path(), ignored);
     });
@@ -122,7 +122,7 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
                 remote.command = run::exec_command(o.container, remote.command);
                 remote.label += " in container '" + o.container + "'";
             } else if (!o.image.empty()) {
-                container.emplace(o.image, mounts);
+                container.emplace(o.image, mounts, shm_folder ? shm_folder->path() : std::string());
                 remote.command = run::exec_command(container->name(), remote.command);
                 remote.label += " in a container of image '" + o.image + "'";
             }
