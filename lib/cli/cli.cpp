@@ -64,9 +64,9 @@ Output::Output(const std::string& path, bool force) : fd_(STDOUT_FILENO) {
 Output::~Output() {
     cleanup_.reset();
     if (!file_ || committed_ || std::uncaught_exceptions() == 0) return;
-    const std::string partial = file_->path() + ".partial";
-    if (::rename(file_->temporary().c_str(), partial.c_str()) == 0)
-        note("the incomplete output is kept as " + partial);
+    // An error (not a signal): what was written goes out, as through a pipe. A stream without its end
+    // record reads as truncated, so nothing is lost and nothing looks like a result.
+    ::rename(file_->temporary().c_str(), file_->path().c_str());
 }
 
 void Output::commit() {

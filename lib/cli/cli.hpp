@@ -25,8 +25,9 @@ std::string_view tool_name();
 /// "-" is stdin; else the file is opened. A terminal is refused unless `force`.
 int open_input(const std::string& path, bool force);
 /// A tool's output: "-" is stdout; else a stream::OutputFile, which appears under its name only at
-/// commit(). An error before keeps what was written as PATH.partial (nothing is lost, nothing looks
-/// like a result); an interrupting signal removes it. A terminal is refused unless `force`.
+/// commit(). After an error before, what was written goes to PATH all the same (a stream without its
+/// end record, as a pipe would have passed on); an interrupting signal removes it; a SIGKILL leaves only
+/// the hidden temporary. A terminal is refused unless `force`.
 class Output {
   public:
     Output(const std::string& path, bool force);

@@ -11,7 +11,7 @@
 # SIGINT, SIGHUP) the cell is left without `done` (exit 75), and when its folder has no room for its
 # results (a tool says ENOSPC/EDQUOT, or under 64 KiB are free after a failure) it is reported and left
 # without `done` too (exit 74); either way the next run of the sweep runs it again. Leftovers of a killed
-# attempt (hidden .NAME.tmp-PID-RANDOM temporaries, NAME.partial, done.tmp) are removed first.
+# attempt (hidden .NAME.tmp-PID-RANDOM temporaries, done.tmp) are removed first.
 set -u
 cell=$1 data=$2
 : "${SWEEP_FUZZ:?}" "${SWEEP_RUN:?}" "${SWEEP_EVAL:?}"
@@ -38,7 +38,7 @@ algo='' stage=''
 . "$cell/cell.env" # algo=..., stage=... (written by expand.py)
 mapfile -t args <"$cell/args"
 out=$(dirname "$(dirname "$cell")")
-rm -f "$cell/done" "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf" "$cell"/*.partial "$cell"/.*.tmp-*
+rm -f "$cell/done" "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf" "$cell"/.*.tmp-*
 attempt=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
 echo "$id $attempt" >>"$out/ran.log"
 start=$(date +%s.%N)

@@ -71,7 +71,7 @@ TEST_CASE("an output file appears under its name only when committed; before, a 
     }
     CHECK(names_in(dir) == std::vector<std::string>{"out.slf"});
     CHECK(text_of(path) == "first");
-    // an error while writing: what was written is kept as out.slf.partial, out.slf stays as it was
+    // an error while writing: what was written goes out under the name, as through a pipe
     CHECK_THROWS_AS(
         [&] {
             cli::Output out(path, false);
@@ -79,9 +79,8 @@ TEST_CASE("an output file appears under its name only when committed; before, a 
             throw Failure("the dataset ended early");
         }(),
         Failure);
-    CHECK(names_in(dir) == std::vector<std::string>{"out.slf", "out.slf.partial"});
-    CHECK(text_of(path + ".partial") == "third, failed");
-    CHECK(text_of(path) == "first");
+    CHECK(names_in(dir) == std::vector<std::string>{"out.slf"});
+    CHECK(text_of(path) == "third, failed");
 }
 
 TEST_CASE(

@@ -2,8 +2,8 @@
 # Output files with real processes (docs/cli.md): slam-fuzz -o FILE reading a FIFO that the test holds
 # open, so that the tool is stopped mid-stream. While it runs only a hidden temporary exists; SIGTERM
 # removes it and the tool ends by the signal; SIGKILL leaves the temporary and no FILE; an input that ends
-# without its end record gives exit 3, no FILE and FILE.partial with every record before the fault; a
-# finished run gives FILE with its end record. A full standard output (/dev/full) is exit 1, not 0.
+# without its end record gives exit 3 and FILE without its end record, as a pipe would have passed it on
+# (a truncated stream); a finished run gives FILE with its end record. A full standard output (/dev/full) is exit 1, not 0.
 set -eu
 bin=${1:?bin dir}
 dir=$(mktemp -d /tmp/slamfuse-outputs.XXXXXX)
@@ -42,11 +42,9 @@ rm -f "$dir"/.out.slf.tmp-*
 
 code=0 && "$bin/slam-fuzz" -c "$dir/none.json" -i "$dir/cut.slf" -o "$dir/out.slf" 2>"$dir/err" || code=$?
 [ "$code" = 3 ] || fail "a truncated input: exit $code, expected 3"
-[ ! -e "$dir/out.slf" ] || fail "a failed stage left out.slf"
-grep -q "note: the incomplete output is kept as $dir/out.slf.partial" "$dir/err" || fail "no note: $(cat "$dir/err")"
-"$bin/slam-convert" info -i "$dir/out.slf.partial" >/dev/null 2>"$dir/info.err" && fail "the partial output reads as complete"
-grep -q "truncated" "$dir/info.err" || fail "the partial output is not a truncated stream: $(cat "$dir/info.err")"
-rm -f "$dir/out.slf.partial"
+"$bin/slam-convert" info -i "$dir/out.slf" >/dev/null 2>"$dir/info.err" && fail "the failed stage's output reads as complete"
+grep -q "truncated" "$dir/info.err" || fail "the failed stage's output is not a truncated stream: $(cat "$dir/info.err")"
+rm -f "$dir/out.slf"
 
 "$bin/slam-fuzz" -c "$dir/none.json" -i "$dir/in.slf" -o "$dir/out.slf"
 [ "$(records "$dir/out.slf")" = $(($(records "$dir/in.slf") + 1)) ] || fail "out.slf: not the input's records and one provenance"
@@ -55,4 +53,4 @@ rm -f "$dir/out.slf.partial"
 code=0 && "$bin/slam-eval" --json -i "$dir/in.slf" >/dev/full 2>"$dir/err" || code=$?
 [ "$code" = 1 ] && grep -q "slam-eval: error: cannot write the standard output: No space left on device" "$dir/err" ||
     fail "slam-eval > /dev/full: exit $code, $(cat "$dir/err")"
-echo "outputs: temporary while running, removed by SIGTERM, left by SIGKILL, .partial after an error, whole after success"
+echo "outputs: temporary while running, removed by SIGTERM, left by SIGKILL, truncated after an error, whole after success"

@@ -62,7 +62,7 @@ for dir in "$out"/cells/*/; do
     [ -n "$attempt" ] && [ "$attempt" = "$last" ] ||
         { echo "cell $id: done records attempt '$attempt', the last one started was '$last'" >&2; exit 1; }
 done
-leftovers=$(find "$out" -name '.*.tmp-*' -o -name '*.partial' -o -name 'done.tmp')
+leftovers=$(find "$out" -name '.*.tmp-*' -o -name 'done.tmp')
 [ -z "$leftovers" ] || { echo "temporaries left: $leftovers" >&2; exit 1; }
 attempts=$(wc -l <"$out/ran.log")
 [ "$attempts" -gt "$cells" ] || { echo "no attempt was interrupted ($attempts attempts, $cells cells)" >&2; exit 1; }
