@@ -4,7 +4,15 @@
 #include "run/process.hpp"
 #include "run/runner.hpp"
 
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sys/wait.h>
+#include <system_error>
 #include <unistd.h>
 
 namespace slamfuse::run {
@@ -41,7 +49,52 @@ void check_daemon() {
     }
 }
 
+std::string host_name() {
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    std::string name = host;
+    for (char& c : name) // a container name is [a-zA-Z0-9][a-zA-Z0-9_.-]*
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '-') c = '-';
+    return name.empty() ? "host" : name.substr(0, 40);
+}
+
+/// The names of the containers this process has made or is making.
+struct Live {
+    std::mutex mutex;
+    std::set<std::string> names;
+};
+Live& live() {
+    static Live* l = new Live; // never destroyed: a signal's clean-up may run at exit
+    return *l;
+}
+
+void remove_by_name(const std::string& name) noexcept {
+    try {
+        docker({"rm", "-f", name});
+    } catch (...) {
+    }
+}
+
+/// Waits for "done" on its stdin; anything else (the pipe ended: we were killed) removes the container,
+/// then the folder (if any).
+std::vector<std::string> guard_command(const std::string& name, const std::string& folder) {
+    return {"sh",
+            "-c",
+            "read word; [ \"$word\" = done ] || { \"$0\" rm -f \"$1\"; [ -z \"$2\" ] || rm -rf \"$2\"; }",
+            docker_program(),
+            name,
+            folder};
+}
+
 } // namespace
+
+std::string unique_container_name() {
+    unsigned long long random = 0;
+    std::ifstream("/dev/urandom", std::ios::binary).read(reinterpret_cast<char*>(&random), sizeof random);
+    char suffix[40];
+    std::snprintf(suffix, sizeof suffix, "-%ld-%016llx", static_cast<long>(::getpid()), random);
+    return "slamfuse-run-" + host_name() + suffix;
+}
 
 std::string docker_program() {
     const char* program = std::getenv("SLAMFUSE_DOCKER");
@@ -61,13 +114,42 @@ std::vector<std::string> exec_command(const std::string& container, const std::v
     return command;
 }
 
-RunContainer::RunContainer(const std::string& image, const std::vector<std::string>& mounts) {
+RunContainer::RunContainer(const std::string& image, const std::vector<std::string>& mounts,
+                           const std::string& guarded_folder) {
     check_daemon();
     if (docker({"image", "inspect", "--format", "{{.Id}}", image}).status != 0)
         cannot("no image '" + image +
                "' in the local docker (slam-run never pulls: build, load or import it first)");
-    name_ = "slamfuse-run-" + std::to_string(::getpid());
-    std::vector<std::string> args{"run", "-d", "--network", "none", "--pull", "never", "--name", name_};
+    name_ = unique_container_name();
+    // The guard first: from here on, however slam-run ends, the container goes.
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) cannot("cannot make a pipe for the container's guard");
+    try {
+        guard_pid_ = spawn_detached(guard_command(name_, guarded_folder), fds[0]);
+    } catch (const std::system_error& e) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        cannot(std::string("cannot start the container's guard: ") + e.what());
+    }
+    ::close(fds[0]);
+    guard_pipe_ = fds[1];
+    {
+        const std::lock_guard lock(live().mutex);
+        live().names.insert(name_);
+    }
+    std::vector<std::string> args{"run",
+                                  "-d",
+                                  "--rm",
+                                  "--network",
+                                  "none",
+                                  "--pull",
+                                  "never",
+                                  "--name",
+                                  name_,
+                                  "--label",
+                                  "slamfuse.run=" + name_,
+                                  "--label",
+                                  "slamfuse.host=" + host_name()};
     for (const std::string& m : mounts) {
         args.push_back("-v");
         args.push_back(m);
@@ -75,22 +157,43 @@ RunContainer::RunContainer(const std::string& image, const std::vector<std::stri
     args.push_back(image);
     const Captured run = docker(args);
     if (run.status != 0) {
-        docker({"rm", "-f", name_});
+        remove();
         cannot("cannot start a container from image '" + image + "': " + first_line(run.err));
     }
     const Captured state =
         docker({"inspect", "--type", "container", "--format", "{{.State.Running}}", name_});
     if (state.out.substr(0, 4) != "true") {
-        docker({"rm", "-f", name_});
+        remove();
         cannot("the container of image '" + image +
                "' stopped at once: its default command must keep it running (e.g. slam-adapter --idle)");
     }
 }
 
 RunContainer::~RunContainer() {
-    try {
-        docker({"rm", "-f", name_});
-    } catch (...) {
+    remove();
+}
+
+void remove_run_containers() noexcept {
+    std::set<std::string> names;
+    {
+        const std::lock_guard lock(live().mutex);
+        names = live().names;
+    }
+    for (const std::string& name : names)
+        remove_by_name(name);
+}
+
+void RunContainer::remove() noexcept {
+    if (removed_.exchange(true)) return;
+    remove_by_name(name_);
+    {
+        const std::lock_guard lock(live().mutex);
+        live().names.erase(name_);
+    }
+    if (guard_pipe_ >= 0) {
+        [[maybe_unused]] const ssize_t n = ::write(guard_pipe_, "done\n", 5);
+        ::close(guard_pipe_);
+        ::waitpid(guard_pid_, nullptr, 0);
     }
 }
 

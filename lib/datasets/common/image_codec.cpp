@@ -58,7 +58,7 @@ const char* decode_any(const std::string& path, DecodedImage& out) {
     return nullptr;
 }
 
-const char* write_png(const std::string& path, const stream::Image& image) {
+const char* encode_png(const stream::Image& image, std::vector<unsigned char>& png) {
     cv::Mat mat = stream::as_mat(image);
     cv::Mat out;
     if (image.format == stream::PixelFormat::Rgb8)
@@ -67,10 +67,10 @@ const char* write_png(const std::string& path, const stream::Image& image) {
         mat.convertTo(out, CV_16UC1, 1000.0); // mm
     else
         out = mat;
-    return cv::imwrite(path, out) ? nullptr : "cannot write PNG";
+    return cv::imencode(".png", out, png) ? nullptr : "cannot encode PNG";
 }
 
-const ImageCodecModule kModule{decode, decode_any, write_png};
+const ImageCodecModule kModule{decode, decode_any, encode_png};
 
 } // namespace
 

@@ -21,8 +21,9 @@ struct ImageCodecModule {
     const char* (*decode)(const std::string& path, stream::PixelFormat format, DecodedImage& out);
     /// Keeping the file's type: Mono8 (8-bit gray), Rgb8 (colour), Mono16 (16-bit).
     const char* (*decode_any)(const std::string& path, DecodedImage& out);
-    /// A PNG of `image` (Rgb8 as colour, Depth16/Mono16 as 16-bit, Depth32F as 16-bit millimetres).
-    const char* (*write_png)(const std::string& path, const stream::Image& image);
+    /// The bytes of a PNG of `image` (Rgb8 as colour, Depth16/Mono16 as 16-bit, Depth32F as 16-bit
+    /// millimetres).
+    const char* (*encode_png)(const stream::Image& image, std::vector<unsigned char>& png);
 };
 
 } // namespace slamfuse::datasets

@@ -3,6 +3,10 @@
 #include "datasets/common/image_codec.hpp"
 #include "datasets/common/text.hpp"
 #include "modules/modules.hpp"
+#include "stream/output_file.hpp"
+
+#include <system_error>
+#include <vector>
 
 namespace slamfuse::datasets {
 namespace {
@@ -54,7 +58,13 @@ void write_image_file(stream::Writer& writer, stream::RecordType type, const str
 }
 
 void write_png(const std::string& path, const stream::Image& image) {
-    if (const char* error = codec().write_png(path, image)) throw DatasetError(path + ": " + error);
+    std::vector<unsigned char> png;
+    if (const char* error = codec().encode_png(image, png)) throw DatasetError(path + ": " + error);
+    try {
+        stream::write_file(path, {reinterpret_cast<const char*>(png.data()), png.size()});
+    } catch (const std::system_error& e) {
+        throw DatasetError(e.what());
+    }
 }
 
 } // namespace slamfuse::datasets
