@@ -63,7 +63,7 @@ Output::Output(const std::string& path, bool force) : fd_(STDOUT_FILENO) {
 
 Output::~Output() {
     cleanup_.reset();
-    if (!file_ || committed_ || std::uncaught_exceptions() == 0) return;
+    if (!file_ || committed_ || file_->temporary().empty() || std::uncaught_exceptions() == 0) return;
     // An error (not a signal): what was written goes out, as through a pipe. A stream without its end
     // record reads as truncated, so nothing is lost and nothing looks like a result.
     ::rename(file_->temporary().c_str(), file_->path().c_str());

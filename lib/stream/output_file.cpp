@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fcntl.h>
 #include <random>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -32,6 +33,13 @@ std::string temporary_beside(const std::string& path) {
 } // namespace
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+    // A target that exists and is not a regular file (/dev/null, a FIFO, /dev/stdout) is written in place:
+    // a rename over it would replace the device or pipe with a file.
+    if (struct stat st; ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd_ < 0) fail("cannot open", path_, errno);
+        return;
+    }
     for (int attempt = 0; fd_ < 0; ++attempt) {
         temporary_ = temporary_beside(path_);
         fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
@@ -46,6 +54,10 @@ OutputFile::~OutputFile() {
 
 void OutputFile::commit() {
     if (committed_) return;
+    if (temporary_.empty()) { // written in place
+        committed_ = true;
+        return;
+    }
     if (::fsync(fd_) != 0 && errno != EINVAL) fail("cannot write", path_, errno);
     if (::rename(temporary_.c_str(), path_.c_str()) != 0)
         fail("cannot rename the temporary to", path_, errno);

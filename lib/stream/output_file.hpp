@@ -8,7 +8,8 @@ namespace slamfuse::stream {
 /// A file written as a hidden temporary beside its target (same folder, `.NAME.tmp-PID-RANDOM`, so that
 /// the rename is atomic and a killed writer leaves nothing that looks like a result); commit() syncs it
 /// to disk and renames it over the target; destroyed uncommitted, it removes the temporary. Errors throw
-/// std::system_error ("cannot create PATH: ...", "cannot write PATH: ...").
+/// std::system_error ("cannot create PATH: ...", "cannot write PATH: ..."). A target that exists and is
+/// not a regular file (a device such as /dev/null, a FIFO) is written in place, with no temporary.
 class OutputFile {
   public:
     explicit OutputFile(std::string path);
@@ -18,7 +19,7 @@ class OutputFile {
 
     int fd() const { return fd_; }
     const std::string& path() const { return path_; }
-    const std::string& temporary() const { return temporary_; }
+    const std::string& temporary() const { return temporary_; } // empty when written in place
     /// fsync, rename over the target, fsync of the folder; the descriptor stays open until destruction.
     void commit();
     /// Removes the temporary (safe to call twice; does nothing after commit()).

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 #include <vector>
@@ -94,6 +95,30 @@ TEST_CASE(
     const std::string missing = dir + "/no-such-folder/b.txt";
     CHECK_THROWS_WITH_AS(stream::write_file(missing, "x"),
                          doctest::Contains(("cannot create " + missing).c_str()), std::system_error);
+}
+
+TEST_CASE("an output that is a FIFO or a device is written in place, never renamed over") {
+    const std::string dir = test::temp_dir() + "/in-place";
+    std::filesystem::create_directories(dir);
+    const std::string fifo = dir + "/pipe";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK); // so that the writer's open returns
+    REQUIRE(reader >= 0);
+    {
+        cli::Output out(fifo, false);
+        put(out.fd(), "through the pipe");
+        out.commit();
+    }
+    char got[64] = {};
+    CHECK(::read(reader, got, sizeof got - 1) == 16);
+    ::close(reader);
+    CHECK(std::string(got) == "through the pipe");
+    CHECK(std::filesystem::is_fifo(fifo));
+    CHECK(names_in(dir) == std::vector<std::string>{"pipe"}); // no temporary beside it
+    // A character device: /dev/full refuses every write with ENOSPC and stays a device.
+    CHECK_THROWS_WITH_AS(stream::write_file("/dev/full", "x"), doctest::Contains("cannot write /dev/full"),
+                         std::system_error);
+    CHECK(std::filesystem::is_character_file("/dev/full"));
 }
 
 TEST_CASE("provenance names the tool, its version and its arguments") {
