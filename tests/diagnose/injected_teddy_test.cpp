@@ -45,6 +45,10 @@ TEST_CASE("diagnose: teddy darkened at frames 60-89 makes orb lose track: the br
         }
     }
     REQUIRE(lost_first == 60); // the first dark frame: 0 ORB features
+    // orb relocalises once the images are usable again (frame 90, or within two frames of it), so the
+    // failure window ends where the darkness ends.
+    CHECK(lost_last >= 89);
+    CHECK(lost_last <= 91);
     const nlohmann::json* w = nullptr;
     for (const auto& x : j["windows"])
         if (x["onset_frame"] == lost_first) w = &x;
