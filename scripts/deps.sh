@@ -55,6 +55,10 @@ if [ "$(id -u)" != 0 ]; then
   exit 1
 fi
 echo "deps ($*): installing ${#missing[@]} of ${#packages[@]} packages: ${missing[*]}"
-apt-get update -qq
-DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+# Two of our installs at once (make test-docker beside make deps) take turns; another apt is waited for.
+exec 9> /var/lock/slamfuse-deps.lock
+flock 9
+apt-get -o DPkg::Lock::Timeout=600 update -qq
+DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends \
+  "${missing[@]}" > /dev/null
 echo "deps ($*): installed"
