@@ -21,7 +21,10 @@ DEPS_ALL  := $(DEPS_TEST) docker fuzz
 DEMO_TOOLS := slam-convert slam-fuzz slam-run slam-eval slam-diagnose
 
 # One progress line per step: minutes:seconds since this make began, so a newcomer sees where time goes.
-export SLAMFUSE_T0 ?= $(shell date +%s)
+ifndef SLAMFUSE_T0
+SLAMFUSE_T0 := $(shell date +%s)
+endif
+export SLAMFUSE_T0
 STEP = @t=$$(( $$(date +%s) - $(SLAMFUSE_T0) )); printf '==> [%02d:%02d] %s\n' $$((t / 60)) $$((t % 60))
 
 .PHONY: deps deps-build deps-demo deps-test deps-docker deps-fuzz configure build-demo-tools
