@@ -297,7 +297,7 @@ Config parse_config(const std::string& json_text) {
     json j;
     try {
         j = json::parse(json_text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // a syntax error, or a number beyond double's range
         throw ConfigError("$", std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) fail("$", "expected an object, got " + type_of(j));

@@ -67,6 +67,9 @@ TEST_CASE("fuzz config: a file with \"frames\" and no \"rules\" is SLAMFuse's fo
 TEST_CASE("fuzz config: every mistake names its JSON path") {
     const std::string head = R"({"seed": 1, "rules": [{"kinds": "camera", )";
     CHECK(error_path(R"({"seed": 1, "rulez": []})") == "$.rulez");
+    // A number beyond double's range (found by fuzz_config): nlohmann's out_of_range, not a parse_error.
+    CHECK(error_path(R"({"seed": 1e99999, "rules": []})") == "$");
+    CHECK(error_path(R"({"seed": 1, "rules": [})") == "$");
     CHECK(error_path(R"({"seed": -1, "rules": []})") == "$.seed");
     CHECK(error_path(R"({"schema": "slamfuse.fuzz/9", "rules": []})") == "$.schema");
     CHECK(error_path(head + R"("perturb": [{"kind": "blurr", "k": 3}]}]})") == "$.rules[0].perturb[0].kind");
