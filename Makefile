@@ -76,7 +76,7 @@ test-docker: deps-docker build
 # at -O0 the LiDAR tests alone take over ten minutes; warnings are the plain build's job, since GCC warns
 # spuriously under sanitizers).
 sanitize:
-	$(MAKE) test BUILD=build-sanitize CTEST_ARGS="$(CTEST_ARGS) -E sweep:kill" CMAKE_ARGS="$(CMAKE_ARGS) -DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLAMFUSE_WERROR=OFF"
+	$(MAKE) test BUILD=build-sanitize CMAKE_ARGS="$(CMAKE_ARGS) -DSLAMFUSE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSLAMFUSE_WERROR=OFF"
 
 # libFuzzer on every parser of outside input (fuzz/, docs/benchmarks.md "Fuzzing"): FUZZ_SECONDS in all,
 # shared evenly by the targets; it fails when a target finds a crash. fuzz-campaign: FUZZ_CAMPAIGN_SECONDS

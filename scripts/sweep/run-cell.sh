@@ -23,25 +23,55 @@ read -r -a fuzz_config <<<"${SWEEP_FUZZ_CONFIG_FLAG:--c}"
 read -r -a in_flag <<<"${SWEEP_INPUT_FLAG:--i}"
 read -r -a out_flag <<<"${SWEEP_OUTPUT_FLAG:--o}"
 
-id=$(basename "$cell")
+# This script's own steps are killed too (a sweep's process group, or one process: a command
+# substitution's subshell, flock, rm): such a step must never let a partial attempt be recorded, so the
+# steps that can run in-shell are builtins ($SRANDOM, $EPOCHREALTIME, $HOSTNAME, parameter expansion) and
+# every external one is checked: killed by a signal = a killed attempt (exit 75).
+cell=${cell%/}
+id=${cell##*/}
+out=${cell%/*} && out=${out%/*} # CELL_DIR is OUT/cells/ID
+not_recorded() { # not_recorded CODE WHY: the cell stays without `done`, and says why
+    rm -f "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf"
+    echo "sweep: error: cell $id was not recorded: $2; it runs again when the sweep is run again" >&2
+    echo "$id ${attempt:-} $2" >>"$out/not-recorded.log" 2>/dev/null
+    exit "$1"
+}
+own() { # own CMD...: one of this script's external steps; killed by a signal = a killed attempt
+    "$@"
+    local rc=$?
+    [ "$rc" -ge 128 ] && not_recorded 75 "its step '$1' was killed by signal $((rc - 128))"
+    return "$rc"
+}
+now_us() { # now_us VAR: microseconds since the epoch
+    local t=${EPOCHREALTIME:-}
+    [ -n "$t" ] || t=$(own date +%s%6N) || not_recorded 75 "cannot read the clock"
+    printf -v "$1" '%s' "${t//[!0-9]/}"
+}
 exec 9>"$cell/.lock"
 flock -n -E 75 9
 case $? in
 0) ;;
 75)
-    echo "sweep: error: cell $id is being run by another sweep on $(dirname "$(dirname "$cell")") ($cell/.lock)" >&2
+    echo "sweep: error: cell $id is being run by another sweep on $out ($cell/.lock)" >&2
     exit 75
     ;;
+129 | 130 | 137 | 143) not_recorded 75 "its step 'flock' was killed" ;;
 *) echo "sweep: warning: cannot lock $cell/.lock (file system without locks?); running unlocked" >&2 ;;
 esac
 algo='' stage=''
 . "$cell/cell.env" # algo=..., stage=... (written by expand.py)
 mapfile -t args <"$cell/args"
-out=$(dirname "$(dirname "$cell")")
-rm -f "$cell/done" "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf" "$cell"/.*.tmp-*
-attempt=$(od -An -N8 -tx8 /dev/urandom | tr -d ' \n')
-echo "$id $attempt" >>"$out/ran.log"
-start=$(date +%s.%N)
+own rm -f "$cell/done" "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf" "$cell"/.*.tmp-* ||
+    not_recorded 75 "cannot remove the files of an earlier attempt in $cell"
+if [ -n "${SRANDOM:-}" ]; then
+    printf -v attempt '%08x%08x' "$SRANDOM" "$SRANDOM"
+else
+    attempt=$(own od -An -N8 -tx8 /dev/urandom) || not_recorded 75 "cannot read /dev/urandom"
+    attempt=${attempt//[!0-9a-f]/}
+fi
+[ ${#attempt} = 16 ] || not_recorded 75 "no attempt id ('$attempt')"
+echo "$id $attempt" >>"$out/ran.log" || not_recorded 74 "cannot append to $out/ran.log"
+now_us start
 fuzz_rc=0 run_rc=0 eval_rc=0
 if [ "$stage" = output ]; then
     "${run_cmd[@]}" "$algo" "${args[@]}" "${in_flag[@]}" "$data" "${out_flag[@]}" "$cell/run.slf" 2>"$cell/run.err"
@@ -58,32 +88,33 @@ else
     codes=("${PIPESTATUS[@]}")
     fuzz_rc=${codes[0]} run_rc=${codes[1]} eval_rc=${codes[2]}
 fi
-end=$(date +%s.%N)
+now_us end
 
-not_recorded() { # not_recorded CODE WHY: the cell stays without `done`, and says why
-    rm -f "$cell/done.tmp" "$cell/eval.json" "$cell/run.slf"
-    echo "sweep: error: cell $id was not recorded: $2; it runs again when the sweep is run again" >&2
-    echo "$id $attempt $2" >>"$out/not-recorded.log" 2>/dev/null
-    exit "$1"
-}
 for tool_rc in "fuzz $fuzz_rc" "run $run_rc" "eval $eval_rc"; do
     set -- $tool_rc
     case $2 in
     129 | 130 | 137 | 143) not_recorded 75 "slam-$1 was killed by signal $(($2 - 128)) (SIG$(kill -l "$2"))" ;;
     esac
 done
-full=$(grep -l -E 'No space left on device|Disk quota exceeded' "$cell"/*.err 2>/dev/null | head -n 1)
-[ -n "$full" ] && not_recorded 74 "no space left in $cell ($(basename "$full"): $(grep -h -m1 -E 'No space left|Disk quota' "$full"))"
-free=$(df -P -B1 "$cell" 2>/dev/null | awk 'NR == 2 { print $4 }')
-[ "$fuzz_rc$run_rc$eval_rc" != 000 ] && [ -n "$free" ] && [ "$free" -lt 65536 ] &&
-    not_recorded 74 "no space left in $cell ($free bytes free after a failed pipeline)"
+for err in "$cell"/*.err; do
+    own grep -q -E 'No space left on device|Disk quota exceeded' "$err" &&
+        not_recorded 74 "no space left in $cell (${err##*/}: $(grep -h -m1 -E 'No space left|Disk quota' "$err"))"
+done
+if [ "$fuzz_rc$run_rc$eval_rc" != 000 ]; then
+    df_out=$(own df -P -B1 "$cell" 2>/dev/null) || df_out=''
+    { read -r _ && read -r _ _ _ free _; } <<<"$df_out" || free=''
+    [[ $free =~ ^[0-9]+$ ]] && [ "$free" -lt 65536 ] &&
+        not_recorded 74 "no space left in $cell ($free bytes free after a failed pipeline)"
+fi
+wall_us=$((end - start))
 {
     echo "fuzz_rc=$fuzz_rc"
     echo "run_rc=$run_rc"
     echo "eval_rc=$eval_rc"
-    echo "wall_s=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }')"
-    echo "host=$(hostname)"
+    printf 'wall_s=%d.%03d\n' $((wall_us / 1000000)) $((wall_us % 1000000 / 1000))
+    echo "host=$HOSTNAME"
     echo "slurm_job=${SLURM_ARRAY_JOB_ID:-}${SLURM_ARRAY_TASK_ID:+_$SLURM_ARRAY_TASK_ID}"
     echo "attempt=$attempt"
-} >"$cell/done.tmp" && sync "$cell/done.tmp" || not_recorded 74 "cannot write $cell/done.tmp (no space left?)"
-mv "$cell/done.tmp" "$cell/done"
+} >"$cell/done.tmp" || not_recorded 74 "cannot write $cell/done.tmp (no space left?)"
+own sync "$cell/done.tmp" || not_recorded 74 "cannot sync $cell/done.tmp (no space left?)"
+own mv "$cell/done.tmp" "$cell/done" || not_recorded 74 "cannot rename $cell/done.tmp to done"
