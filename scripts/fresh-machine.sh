@@ -24,7 +24,7 @@ fi
 rm -rf "$work/src" && git clone --quiet --no-hardlinks "$root" "$work/src/slamfuse"
 data=${SLAM_DATA:-$root/../shared/data}
 # git, to see the clone as a checkout; everything else comes from the project's own `make` rules.
-docker run --rm --network host --privileged --cpus "$cpus" \
+docker run --rm --network host --cpus "$cpus" \
   -v "$work/src:/work" -v "$(cd "$data" && pwd):/work/shared/data:ro" -w /work/slamfuse debian:bookworm \
   bash -c 'set -e; apt-get update -qq && apt-get install -y -qq --no-install-recommends make git ca-certificates > /dev/null
     s=$(date +%s); make demo; d=$(date +%s); make test; t=$(date +%s)
