@@ -1,5 +1,6 @@
 // report.html: one page with every image embedded (data: URIs), readable offline.
 #include "diagnose/report.hpp"
+#include "diagnose/run_numbers.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -106,6 +107,33 @@ window.addEventListener('load', function () {
 });
 </script>)";
 
+/// The run's headline numbers as one table row; a value the run cannot give is a dash with the reason.
+std::string numbers_table(const RunNumbers& n) {
+    auto cell = [](const std::string& value, const std::string& why_missing) {
+        return value == "&ndash;" ? "<td title=\"" + esc(why_missing) + "\">&ndash;</td>"
+                                  : "<td>" + value + "</td>";
+    };
+    std::ostringstream h;
+    h << "<table id=\"numbers\"><tr><th>APE RMSE (m)</th><th>RPE RMSE (m)</th><th>KITTI t_err (%)</th>"
+      << "<th>KITTI r_err (deg/100 m)</th><th>fps</th><th>mean compute (ms)</th><th>peak memory (MiB)</th>"
+      << "<th>tracking lost</th></tr>\n<tr>"
+      << cell(f3(n.ape_rmse_m, "%.4g"), "no APE: no ground truth or no metric records")
+      << cell(f3(n.rpe_rmse_m, "%.4g"), "no RPE: no ground truth or no metric records")
+      << cell(n.kitti ? f3(n.kitti->t_err_pct, "%.3g") : "&ndash;",
+              "KITTI errors need 100 m of ground-truth path with orientations")
+      << cell(n.kitti ? f3(n.kitti->r_err_deg_per_100m, "%.3g") : "&ndash;",
+              "KITTI errors need 100 m of ground-truth path with orientations")
+      << cell(f3(n.timing.fps, "%.4g"), "no compute times")
+      << cell(f3(n.timing.mean_ms, "%.4g"), "no compute times")
+      << cell(n.peak_rss_mb ? f3(*n.peak_rss_mb, "%.4g") : "&ndash;", "no memory in slam-run's timings")
+      << "<td>" << n.lost_events << "</td></tr>\n</table>\n<p class=\"meta\">APE over " << n.ape_frames
+      << " frames, RPE over " << n.rpe_frames << " frames (slam-eval's per-frame values)";
+    if (std::isfinite(n.path_m)) h << ", ground-truth path " << f3(n.path_m, "%.4g") << " m";
+    if (n.kitti) h << ", " << n.kitti->segments << " KITTI segments";
+    h << ".</p>\n";
+    return h.str();
+}
+
 } // namespace
 
 std::string report_html(const std::string& dir, const RunData& run, const Diagnosis& d, const Written& w) {
@@ -120,7 +148,7 @@ std::string report_html(const std::string& dir, const RunData& run, const Diagno
       << run.frames.size() << " frames";
     if (!run.frames.empty())
         h << " (" << run.frames.front().frame << "&ndash;" << run.frames.back().frame << ")";
-    h << "</p>\n<div id=\"broken\"></div>\n";
+    h << "</p>\n<div id=\"broken\"></div>\n" << numbers_table(run_numbers(run));
     for (const auto& msg : run.warnings)
         h << "<div class=\"warn\">" << esc(msg) << "</div>\n";
     for (const auto& msg : w.warnings)

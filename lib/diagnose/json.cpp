@@ -1,5 +1,6 @@
 // diagnosis.json, schema slamfuse.diagnose/1 (docs/diagnose.md).
 #include "diagnose/report.hpp"
+#include "diagnose/run_numbers.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -51,6 +52,20 @@ std::string diagnosis_json(const RunData& run, const Diagnosis& d, const Config&
     j["frames"] = run.frames.size();
     j["first_frame"] = run.frames.empty() ? ordered_json(nullptr) : ordered_json(run.frames.front().frame);
     j["last_frame"] = run.frames.empty() ? ordered_json(nullptr) : ordered_json(run.frames.back().frame);
+    const RunNumbers n = run_numbers(run);
+    j["numbers"] = {
+        {"ape_rmse_m", number(n.ape_rmse_m)},
+        {"ape_frames", n.ape_frames},
+        {"rpe_rmse_m", number(n.rpe_rmse_m)},
+        {"rpe_frames", n.rpe_frames},
+        {"path_m", number(n.path_m)},
+        {"kitti_t_err_pct", n.kitti ? number(n.kitti->t_err_pct) : ordered_json(nullptr)},
+        {"kitti_r_err_deg_per_100m", n.kitti ? number(n.kitti->r_err_deg_per_100m) : ordered_json(nullptr)},
+        {"kitti_segments", n.kitti ? ordered_json(n.kitti->segments) : ordered_json(nullptr)},
+        {"fps", number(n.timing.fps)},
+        {"mean_compute_ms", number(n.timing.mean_ms)},
+        {"peak_rss_mb", optional(n.peak_rss_mb)},
+        {"tracking_lost_events", n.lost_events}};
     j["config"] = {{"ape", optional(c.ape)},
                    {"rpe", optional(c.rpe)},
                    {"time_s", optional(c.time_s)},

@@ -4,6 +4,7 @@
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -89,8 +90,11 @@ void take(RunData& run, Pending& p, const stream::Reader& reader, const stream::
     }
     case RecordType::Timing: {
         FrameData& f = frame_of(p, r);
-        if (!std::isfinite(f.compute_ms))
-            f.compute_ms = static_cast<double>(stream::decode<stream::Timing>(r).wall_ns) / 1e6;
+        const auto timing = stream::decode<stream::Timing>(r);
+        if (!std::isfinite(f.compute_ms)) f.compute_ms = static_cast<double>(timing.wall_ns) / 1e6;
+        if (timing.peak_rss_bytes > 0)
+            run.peak_rss_mb = std::max(run.peak_rss_mb.value_or(0.0),
+                                       static_cast<double>(timing.peak_rss_bytes) / (1024.0 * 1024.0));
         break;
     }
     case RecordType::EstimatedPose: {

@@ -3,6 +3,8 @@
 
 #include "eval/align.hpp"
 #include "geometry/se3.hpp"
+#include "plot/gnuplot.hpp"
+#include "plot/views.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,38 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A gnuplot single-quoted string ('' stands for ').
-std::string q(const std::string& s) {
-    std::string out = "'";
-    for (char ch : s)
-        out += ch == '\'' ? std::string("''") : std::string(1, ch);
-    return out + "'";
-}
-
-std::string num(double v) {
-    if (!std::isfinite(v)) return "NaN";
-    std::ostringstream o;
-    o.precision(10);
-    o << v;
-    return o.str();
-}
+using plot::both_terminals;
+using plot::number;
+using plot::quote;
+using plot::run_gnuplot;
 
 double seconds(const RunData& run, std::int64_t stamp) {
     return run.frames.empty() ? 0.0 : static_cast<double>(stamp - run.frames.front().stamp_ns) * 1e-9;
-}
-
-/// The body once per terminal: PNG for the page, SVG for print.
-std::string both_terminals(const std::string& dir, const std::string& name, int width, int height,
-                           const std::string& body) {
-    std::ostringstream s;
-    s << "set datafile missing 'NaN'\nset termoption noenhanced\n";
-    s << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'DejaVu Sans,10'\n";
-    s << "set output " << q(dir + "/" + name + ".png") << "\n" << body << "\nunset output\n";
-    s << "reset session\nset datafile missing 'NaN'\nset termoption noenhanced\n";
-    s << "set terminal svg noenhanced size " << width << "," << height
-      << " font 'DejaVu Sans,10' background '#ffffff'\n";
-    s << "set output " << q(dir + "/" + name + ".svg") << "\n" << body << "\nunset output\n";
-    return s.str();
 }
 
 std::string window_shading(const RunData& run, const Diagnosis& d) {
@@ -56,14 +33,14 @@ std::string window_shading(const RunData& run, const Diagnosis& d) {
     for (const Window& w : d.windows) {
         const double a = seconds(run, w.first_stamp_ns), b = seconds(run, w.last_stamp_ns);
         const double pad = (b - a) < 1e-9 ? 0.05 : 0;
-        s << "set object " << id++ << " rect from " << num(a - pad) << ", graph 0 to " << num(b + pad)
+        s << "set object " << id++ << " rect from " << number(a - pad) << ", graph 0 to " << number(b + pad)
           << ", graph 1 fc rgb '#f6c4bd' fs solid 0.55 noborder behind\n";
     }
     for (const EventData& e : run.events) {
         const bool bad =
             e.kind == "crashed" || e.kind == "tracking-lost" || e.kind == "timeout" || e.kind == "error";
-        s << "set arrow from " << num(seconds(run, e.stamp_ns)) << ", graph 0 to "
-          << num(seconds(run, e.stamp_ns)) << ", graph 1 nohead dt 2 lw 1.5 lc rgb '"
+        s << "set arrow from " << number(seconds(run, e.stamp_ns)) << ", graph 0 to "
+          << number(seconds(run, e.stamp_ns)) << ", graph 1 nohead dt 2 lw 1.5 lc rgb '"
           << (bad ? "#c0392b" : "#2471a3") << "' front\n";
     }
     return s.str();
@@ -80,13 +57,13 @@ void write_frame_data(const std::string& path, const RunData& run, const std::ve
     const std::vector<double> lost = series(run, "lost");
     for (std::size_t i = 0; i < run.frames.size(); ++i) {
         const FrameData& f = run.frames[i];
-        out << num(seconds(run, f.stamp_ns)) << ' ' << f.frame << ' ' << num(f.ape) << ' ' << num(f.rpe)
-            << ' ' << num(f.compute_ms);
+        out << number(seconds(run, f.stamp_ns)) << ' ' << f.frame << ' ' << number(f.ape) << ' '
+            << number(f.rpe) << ' ' << number(f.compute_ms);
         for (const auto& m : metrics) {
             const auto it = f.inputs.find(m);
-            out << ' ' << (it == f.inputs.end() ? "NaN" : num(it->second));
+            out << ' ' << (it == f.inputs.end() ? "NaN" : number(it->second));
         }
-        out << ' ' << num(lost[i]) << '\n';
+        out << ' ' << number(lost[i]) << '\n';
     }
 }
 
@@ -103,7 +80,7 @@ std::string timeline_body(const RunData& run, const Diagnosis& d, const std::str
       << ",1 title 'Error and input metrics over time (shaded: windows of "
       << "interest; dashed: events)'\n";
     s << "set lmargin 12\nset rmargin 4\nset tmargin 1\nset bmargin 1\nset grid\nset key top left opaque\n";
-    s << "set xrange [0:" << num(t1) << "]\nset format x ''\n";
+    s << "set xrange [0:" << number(t1) << "]\nset format x ''\n";
     s << window_shading(run, d);
     int panel = 0;
     const auto last_panel = [&]() {
@@ -114,20 +91,20 @@ std::string timeline_body(const RunData& run, const Diagnosis& d, const std::str
     if (ape || rpe) {
         last_panel();
         s << "set ylabel 'error (m)'\nplot ";
-        if (ape) s << q(data) << " using 1:3 with lines lw 2 lc rgb '#c0392b' title 'APE'";
+        if (ape) s << quote(data) << " using 1:3 with lines lw 2 lc rgb '#c0392b' title 'APE'";
         if (ape && rpe) s << ", ";
-        if (rpe) s << q(data) << " using 1:4 with lines lw 1.5 lc rgb '#e67e22' title 'RPE'";
+        if (rpe) s << quote(data) << " using 1:4 with lines lw 1.5 lc rgb '#e67e22' title 'RPE'";
         s << "\n";
     }
     if (has(run, &FrameData::compute_ms)) {
         last_panel();
-        s << "set ylabel 'compute (ms)'\nplot " << q(data)
+        s << "set ylabel 'compute (ms)'\nplot " << quote(data)
           << " using 1:5 with lines lw 1.5 lc rgb '#7d3c98' notitle\n";
     }
     for (std::size_t i = 0; i < metrics.size(); ++i) {
         if (metrics[i].rfind("perturbed_", 0) == 0) continue;
         last_panel();
-        s << "set ylabel " << q(metrics[i]) << "\nplot " << q(data) << " using 1:" << 6 + i
+        s << "set ylabel " << quote(metrics[i]) << "\nplot " << quote(data) << " using 1:" << 6 + i
           << " with lines lw 1.5 lc rgb '#1f618d' notitle\n";
     }
     std::vector<std::size_t> perturbed;
@@ -137,8 +114,8 @@ std::string timeline_body(const RunData& run, const Diagnosis& d, const std::str
         last_panel();
         s << "set ylabel 'perturbed'\nset yrange [-0.1:1.1]\nset ytics ('no' 0, 'yes' 1)\nplot ";
         for (std::size_t k = 0; k < perturbed.size(); ++k)
-            s << (k ? ", " : "") << q(data) << " using 1:" << 6 + perturbed[k] << " with steps lw 2 title "
-              << q(metrics[perturbed[k]].substr(10));
+            s << (k ? ", " : "") << quote(data) << " using 1:" << 6 + perturbed[k]
+              << " with steps lw 2 title " << quote(metrics[perturbed[k]].substr(10));
         s << "\n";
     }
     s << "unset multiplot\n";
@@ -185,18 +162,7 @@ TopView top_view(const RunData& run, const OutputConfig& o) {
             ape.push_back(f.ape);
         }
     }
-    const auto& ref = gt_pts.size() >= 2 ? gt_pts : est_pts;
-    std::array<double, 3> extent{};
-    for (int k = 0; k < 3; ++k) {
-        double lo = 1e300, hi = -1e300;
-        for (const auto& p : ref) {
-            lo = std::min(lo, p[k]);
-            hi = std::max(hi, p[k]);
-        }
-        extent[k] = ref.empty() ? 0 : hi - lo;
-    }
-    std::array<int, 3> order{0, 1, 2};
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return extent[x] > extent[y]; });
+    const std::array<int, 3> order = plot::axes_by_extent(gt_pts.size() >= 2 ? gt_pts : est_pts);
     v.a = std::min(order[0], order[1]);
     v.b = std::max(order[0], order[1]);
     for (const auto& p : gt_pts)
@@ -210,8 +176,8 @@ std::string trajectory_body(const TopView& v, const std::string& data_gt, const 
                             bool coloured) {
     const char* axis[] = {"x", "y", "z"};
     std::ostringstream s;
-    s << "set title " << q(std::string("Trajectory top view: estimate ") + v.note + " against ground truth")
-      << "\n";
+    s << "set title "
+      << quote(std::string("Trajectory top view: estimate ") + v.note + " against ground truth") << "\n";
     s << "set size ratio -1\nset grid\nset key top left opaque\n";
     s << "set xlabel '" << axis[v.a] << " (m)'\nset ylabel '" << axis[v.b] << " (m)'\n";
     if (coloured)
@@ -219,11 +185,11 @@ std::string trajectory_body(const TopView& v, const std::string& data_gt, const 
     s << "plot ";
     bool first = true;
     if (!v.gt.empty()) {
-        s << q(data_gt) << " using 1:2 with lines lw 3 lc rgb '#555555' title 'ground truth'";
+        s << quote(data_gt) << " using 1:2 with lines lw 3 lc rgb '#555555' title 'ground truth'";
         first = false;
     }
     if (!v.est.empty()) {
-        s << (first ? "" : ", ") << q(data_est);
+        s << (first ? "" : ", ") << quote(data_est);
         if (coloured)
             s << " using 1:2:3 with linespoints lw 1.5 pt 7 ps 0.6 lc palette title 'estimate (colour: APE)'";
         else
@@ -243,9 +209,9 @@ std::string scatter_body(const Diagnosis& d, const std::string& data, const std:
                                       static_cast<std::size_t>(cols));
     std::ostringstream s;
     s << "set multiplot layout " << rows << "," << cols << " title "
-      << q(d.primary_error + " against each input metric (rho: Spearman at lag 0)") << "\n";
+      << quote(d.primary_error + " against each input metric (rho: Spearman at lag 0)") << "\n";
     s << "set grid\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.02\nset ylabel "
-      << q(d.primary_error == "lost" ? "lost (1: no pose)" : d.primary_error + " (m)") << "\n";
+      << quote(d.primary_error == "lost" ? "lost (1: no pose)" : d.primary_error + " (m)") << "\n";
     for (std::size_t i : chosen) {
         double rho = kNaN;
         for (const MetricCorrelation& c : d.correlations)
@@ -255,8 +221,8 @@ std::string scatter_body(const Diagnosis& d, const std::string& data, const std:
         char title[160];
         std::snprintf(title, sizeof title, "%s (rho %s)", metrics[i].c_str(),
                       std::isfinite(rho) ? std::to_string(rho).substr(0, 5).c_str() : "n/a");
-        s << "set title " << q(title) << "\nset xlabel " << q(metrics[i]) << "\nplot " << q(data) << " using "
-          << 6 + i << ":" << column << " with points pt 7 ps 0.7 lc rgb '#1f618d' notitle\n";
+        s << "set title " << quote(title) << "\nset xlabel " << quote(metrics[i]) << "\nplot " << quote(data)
+          << " using " << 6 + i << ":" << column << " with points pt 7 ps 0.7 lc rgb '#1f618d' notitle\n";
     }
     s << "unset multiplot\n";
     return s.str();
@@ -296,10 +262,10 @@ std::vector<Plot> write_plots(const std::string& dir, const RunData& run, const 
     if (!v.est.empty() || !v.gt.empty()) {
         std::ofstream g(data_dir + "/trajectory_gt.dat"), e(data_dir + "/trajectory_est.dat");
         for (const auto& p : v.gt)
-            g << num(p[0]) << ' ' << num(p[1]) << '\n';
+            g << number(p[0]) << ' ' << number(p[1]) << '\n';
         bool coloured = false;
         for (const auto& p : v.est) {
-            e << num(p[0]) << ' ' << num(p[1]) << ' ' << num(p[2]) << '\n';
+            e << number(p[0]) << ' ' << number(p[1]) << ' ' << number(p[2]) << '\n';
             coloured = coloured || std::isfinite(p[2]);
         }
         g.close();
@@ -326,10 +292,11 @@ std::vector<Plot> write_plots(const std::string& dir, const RunData& run, const 
 
 std::string scan_plot_script(const std::string& png, const std::string& data, const std::string& title) {
     std::ostringstream s;
-    s << "set terminal pngcairo noenhanced size 360,360 font 'DejaVu Sans,8'\nset output " << q(png) << "\n";
-    s << "set termoption noenhanced\nset title " << q(title) << "\nset size ratio -1\nset grid\n"
+    s << "set terminal pngcairo noenhanced size 360,360 font 'DejaVu Sans,8'\nset output " << quote(png)
+      << "\n";
+    s << "set termoption noenhanced\nset title " << quote(title) << "\nset size ratio -1\nset grid\n"
       << "set xlabel 'x (m)'\nset ylabel 'y (m)'\n";
-    s << "plot " << q(data)
+    s << "plot " << quote(data)
       << " using 1:2 with dots lc rgb '#1f618d' notitle, '-' using 1:2 with points pt 9 ps 1.5 "
       << "lc rgb '#c0392b' notitle\n0 0\ne\nunset output\n";
     return s.str();

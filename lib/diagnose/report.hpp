@@ -33,9 +33,6 @@ struct Written {
     std::vector<std::string> warnings; // plots that could not be made
 };
 
-/// Runs gnuplot on `script` (written to `path`); throws std::runtime_error with gnuplot's message.
-void run_gnuplot(const std::string& gnuplot, const std::string& path, const std::string& script);
-
 /// The plots of a run into DIR/plots (data files in DIR/plots/data).
 std::vector<Plot> write_plots(const std::string& dir, const RunData& run, const Diagnosis& d, const Config& c,
                               const OutputConfig& o);

@@ -48,6 +48,7 @@ struct RunData {
                   scan_records = 0;
     std::vector<std::string> warnings; // what is missing and which command adds it
     std::string fault;                 // a stream fault after the good records ("" when complete)
+    std::optional<double> peak_rss_mb; // the largest peak RSS slam-run's timings report
 };
 
 /// Names of every input metric any frame holds, sorted.

@@ -1,5 +1,6 @@
 // The thumbnails of each window: the frames at and around its top frame of interest.
 #include "diagnose/report.hpp"
+#include "plot/gnuplot.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -75,7 +76,7 @@ std::vector<ThumbFile> write_thumbnails(const std::string& dir, const RunData& r
             }
             const std::string title = run.scans.at(f).sensor + " frame " + std::to_string(f) + " (" +
                                       std::to_string(run.scans.at(f).xy.size() / 2) + " points shown)";
-            run_gnuplot(o.gnuplot, data + ".gp", scan_plot_script(dir + "/" + rel, data, title));
+            plot::run_gnuplot(o.gnuplot, data + ".gp", scan_plot_script(dir + "/" + rel, data, title));
             std::filesystem::remove(data);
             std::filesystem::remove(data + ".gp");
             out.push_back(

@@ -1,4 +1,6 @@
-#include "diagnose/report.hpp"
+#include "plot/gnuplot.hpp"
+
+#include <cmath>
 
 #include <cerrno>
 #include <cstring>
@@ -9,7 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace slamfuse::diagnose {
+namespace slamfuse::plot {
 
 void run_gnuplot(const std::string& gnuplot, const std::string& path, const std::string& script) {
     {
@@ -47,4 +49,32 @@ void run_gnuplot(const std::string& gnuplot, const std::string& path, const std:
     ::unlink(log.c_str());
 }
 
-} // namespace slamfuse::diagnose
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char ch : s)
+        out += ch == '\'' ? std::string("''") : std::string(1, ch);
+    return out + "'";
+}
+
+std::string number(double v) {
+    if (!std::isfinite(v)) return "NaN";
+    std::ostringstream o;
+    o.precision(10);
+    o << v;
+    return o.str();
+}
+
+std::string both_terminals(const std::string& dir, const std::string& name, int width, int height,
+                           const std::string& body) {
+    std::ostringstream s;
+    s << "set datafile missing 'NaN'\nset termoption noenhanced\n";
+    s << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'DejaVu Sans,10'\n";
+    s << "set output " << quote(dir + "/" + name + ".png") << "\n" << body << "\nunset output\n";
+    s << "reset session\nset datafile missing 'NaN'\nset termoption noenhanced\n";
+    s << "set terminal svg noenhanced size " << width << "," << height
+      << " font 'DejaVu Sans,10' background '#ffffff'\n";
+    s << "set output " << quote(dir + "/" + name + ".svg") << "\n" << body << "\nunset output\n";
+    return s.str();
+}
+
+} // namespace slamfuse::plot

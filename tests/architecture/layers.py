@@ -19,7 +19,8 @@ ALLOWED = {
     "datasets": {"modules", "bag", "geometry", "stream", "errors"},
     "fuzz": {"modules", "geometry", "stream", "errors"},
     "eval": {"modules", "geometry", "stream", "errors"},
-    "diagnose": {"modules", "eval", "geometry", "stream", "errors"},
+    "plot": {"eval", "geometry", "stream", "errors"},
+    "diagnose": {"modules", "plot", "eval", "geometry", "stream", "errors"},
     "cli": {"errors", "stream", "slamfuse"},
 }
 

@@ -4,11 +4,13 @@
 #include "cli/options.hpp"
 #include "eval/stream_eval.hpp"
 #include "geometry/trajectory_io.hpp"
+#include "plot/eval_plots.hpp"
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 using namespace slamfuse;
@@ -22,7 +24,7 @@ struct Options {
     long align_first = -1;
     bool all_pairs = false, kitti = false, json = false, check = false, no_inputs = false,
          no_fail_events = false;
-    std::string per_frame, emit;
+    std::string per_frame, emit, plot_dir, gnuplot = "gnuplot";
     std::optional<double> fail_ape, fail_rpe, fail_time;
     std::optional<std::size_t> fail_stuck;
     int orb_features = 1000;
@@ -151,6 +153,11 @@ int main(int argc, char** argv) {
         app.add_flag("--kitti", o.kitti, "KITTI segment errors (100..800 m)");
         app.add_flag("--json", o.json, "print one JSON document (schema slamfuse.eval/1)");
         app.add_option("--per-frame", o.per_frame, "write one CSV row per estimated frame to FILE");
+        app.add_option(
+            "--plot", o.plot_dir,
+            "write figures (PNG and SVG) into DIR: top and side views, APE on the path, errors over "
+            "time (docs/metrics.md)");
+        app.add_option("--gnuplot", o.gnuplot, "the plotting program for --plot")->capture_default_str();
         app.add_option("--emit-stream", o.emit,
                        "stream mode: forward the stream with metric records to FILE or -");
         app.add_option("--fail-ape", o.fail_ape, "failure when a frame's APE exceeds M metres");
@@ -186,6 +193,19 @@ int main(int argc, char** argv) {
         std::FILE* out = o.emit == "-" ? stderr : stdout;
         std::fputs(text.c_str(), out);
         std::fflush(out);
+        if (!o.plot_dir.empty()) {
+            if (!summary.trajectory)
+                throw Failure("--plot: nothing to plot: the input has no ground truth or no estimates");
+            try {
+                plot::write_eval_plots(o.plot_dir, *summary.trajectory,
+                                       {o.gnuplot, file ? std::filesystem::path(o.est).filename().string() +
+                                                              " against " +
+                                                              std::filesystem::path(o.gt).filename().string()
+                                                        : "stream"});
+            } catch (const std::runtime_error& e) {
+                throw Failure(std::string("--plot: ") + e.what());
+            }
+        }
         if (o.check && summary.failure.failed) return kFailure;
         return kOk;
     });
