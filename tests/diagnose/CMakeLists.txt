@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-slamfuse_add_tests(diagnose_tests enriched_stream.cpp correlation_test.cpp diagnose_test.cpp onset_test.cpp report_test.cpp
+slamfuse_add_tests(diagnose_tests enriched_stream.cpp correlation_test.cpp diagnose_test.cpp onset_test.cpp report_test.cpp run_numbers_test.cpp
                    bad_input_test.cpp LIBS slam_diagnose nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(diagnose_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_dependencies(diagnose_tests slam-diagnose stream-fixture slam-run slam-eval)
