@@ -129,7 +129,7 @@ std::string numbers_table(const RunNumbers& n) {
       << "<td>" << n.lost_events << "</td></tr>\n</table>\n<p class=\"meta\">APE over " << n.ape_frames
       << " frames, RPE over " << n.rpe_frames << " frames (slam-eval's per-frame values)";
     if (std::isfinite(n.path_m)) h << ", ground-truth path " << f3(n.path_m, "%.4g") << " m";
-    if (n.kitti) h << ", " << n.kitti->segments << " KITTI segments";
+    if (n.kitti) h << ", " << n.kitti->segments << " KITTI segment" << (n.kitti->segments == 1 ? "" : "s");
     h << ".</p>\n";
     return h.str();
 }
