@@ -76,15 +76,63 @@ void stats_row(std::ostringstream& o, const std::string& name, const Statistics&
     o << buf;
 }
 
+ordered_json settings_json(const TrajectoryConfig& c, const std::string& requested) {
+    return {{"associate",
+             {{"requested", requested.empty() ? to_string(c.associate.method) : requested},
+              {"method", to_string(c.associate.method)},
+              {"max_dt_s", c.associate.max_dt}}},
+            {"align",
+             {{"method", to_string(c.align.method)},
+              {"first_n", c.align.first_n < 0 ? ordered_json(nullptr) : ordered_json(c.align.first_n)}}},
+            {"rpe",
+             {{"delta", c.rpe.delta},
+              {"unit", to_string(c.rpe.unit)},
+              {"all_pairs", c.rpe.all_pairs},
+              {"rel_tolerance", c.rpe.rel_tolerance}}},
+            {"kitti", c.kitti}};
+}
+
+/// The per-pair series: APE at each pair's time, RPE at the time of each RPE pair's second pose (seconds
+/// since the first pair; the pair index without stamps).
+ordered_json errors_json(const TrajectoryResult& r) {
+    const Matched& m = r.matched;
+    const bool stamped = m.stamp_ns.size() == m.size();
+    const auto time = [&](std::size_t i) {
+        return stamped ? static_cast<double>(m.stamp_ns[i] - m.stamp_ns.front()) * 1e-9
+                       : static_cast<double>(i);
+    };
+    ordered_json t = ordered_json::array(), ape = ordered_json::array(), rpe_t = ordered_json::array(),
+                 rpe = ordered_json::array();
+    for (std::size_t i = 0; i < m.size() && i < r.ape.trans.size(); ++i) {
+        t.push_back(time(i));
+        ape.push_back(number(r.ape.trans[i]));
+    }
+    for (std::size_t k = 0; k < r.rpe_pairs.size() && k < r.rpe.trans.size(); ++k) {
+        rpe_t.push_back(time(r.rpe_pairs[k].second));
+        rpe.push_back(number(r.rpe.trans[k]));
+    }
+    return {{"time_s", t}, {"ape_trans_m", ape}, {"rpe_time_s", rpe_t}, {"rpe_trans_m", rpe}};
+}
+
 } // namespace
 
 std::string to_json(const Summary& s) {
     ordered_json j;
     j["schema"] = "slamfuse.eval/1";
     j["mode"] = s.mode;
+    if (!s.provenance.tool.empty())
+        j["tool"] = {{"name", s.provenance.tool}, {"version", s.provenance.version}};
+    if (!s.provenance.inputs.empty()) {
+        ordered_json inputs = ordered_json::array();
+        for (const InputFile& f : s.provenance.inputs)
+            inputs.push_back({{"role", f.role}, {"path", f.path}, {"sha256", f.sha256}, {"bytes", f.bytes}});
+        j["inputs"] = inputs;
+    }
+    if (s.config) j["settings"] = settings_json(*s.config, s.provenance.associate_requested);
     if (!s.gt_source.empty()) j["gt"] = s.gt_source;
     if (!s.est_source.empty()) j["est"] = s.est_source;
     if (s.trajectory) trajectory_json(*s.trajectory, j);
+    if (s.trajectory && s.keep_errors) j["errors"] = errors_json(*s.trajectory);
     if (s.timing)
         j["timing"] = {{"frames", s.timing->frames},
                        {"compute_ms",

@@ -181,6 +181,7 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
                         " estimates are of frames without ground truth: not evaluated");
             }
             summary.trajectory = evaluate_trajectory(gt, est, by_time);
+            summary.config = config.trajectory;
             summary.frames = frame_rows(*summary.trajectory, est, est_frames);
             for (auto& w : summary.trajectory->warnings)
                 summary.warnings.push_back(w);

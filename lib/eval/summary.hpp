@@ -58,8 +58,25 @@ struct StreamSeen {
     bool complete = true;
 };
 
+/// A file a result was computed from, as the result records it.
+struct InputFile {
+    std::string role, path; // role: "gt", "est", "gt_times", "est_times", "stream"
+    std::string sha256;
+    std::uint64_t bytes = 0;
+};
+
+/// What produced a result, so that it can be compared and reproduced from the JSON alone.
+struct Provenance {
+    std::string tool, version;
+    std::string associate_requested; // the --associate value, "auto" included
+    std::vector<InputFile> inputs;
+};
+
 struct Summary {
-    std::string mode; // "file" or "stream"
+    std::string mode;                       // "file" or "stream"
+    std::optional<TrajectoryConfig> config; // the settings the trajectory metrics were computed with
+    Provenance provenance;
+    bool keep_errors = false; // to_json writes the per-pair error series
     std::string gt_source, est_source;
     std::optional<TrajectoryResult> trajectory;
     std::vector<FrameRow> frames;

@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-set(eval_test_sources reference_test.cpp metrics_test.cpp cli_test.cpp stream_test.cpp input_metrics_test.cpp plot_test.cpp)
+set(eval_test_sources reference_test.cpp metrics_test.cpp cli_test.cpp stream_test.cpp input_metrics_test.cpp plot_test.cpp compare_test.cpp)
 # The image-metrics pipelines (slam-convert | slam-fuzz | slam-run gt | slam-eval) whenever those tools are built.
 set(eval_pipeline_tools slam-convert slam-fuzz slam-run)
 set(eval_pipeline ON)
@@ -16,7 +16,7 @@ slamfuse_add_tests(eval_tests ${eval_test_sources}
                    LIBS slam_eval nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(eval_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(eval_tests PRIVATE EVAL_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(eval_tests slam-eval stream-fixture)
+add_dependencies(eval_tests slam-eval slam-compare stream-fixture)
 if(eval_pipeline)
   add_dependencies(eval_tests ${eval_pipeline_tools})
 endif()

@@ -5,8 +5,10 @@
 #include "eval/stream_eval.hpp"
 #include "geometry/trajectory_io.hpp"
 #include "plot/eval_plots.hpp"
+#include "slamfuse/version.hpp"
 #include "stream/error.hpp"
 #include "stream/reader.hpp"
+#include "stream/sha256.hpp"
 #include "stream/stage.hpp"
 
 #include <cstdio>
@@ -22,8 +24,8 @@ struct Options {
     std::string associate = "auto", align = "se3", rpe_unit = "f";
     double max_dt = 0.01, rpe_delta = 1;
     long align_first = -1;
-    bool all_pairs = false, kitti = false, json = false, check = false, no_inputs = false,
-         no_fail_events = false;
+    bool all_pairs = false, kitti = false, json = false, json_errors = false, check = false,
+         no_inputs = false, no_fail_events = false;
     std::string per_frame, emit, plot_dir, gnuplot = "gnuplot";
     std::optional<double> fail_ape, fail_rpe, fail_time;
     std::optional<std::size_t> fail_stuck;
@@ -84,6 +86,7 @@ eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
     const geometry::Trajectory est = read(o.est, o.est_format, o.est_times, s.warnings);
     try {
         s.trajectory = eval::evaluate_trajectory(gt, est, c.trajectory);
+        s.config = c.trajectory;
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     } catch (const std::runtime_error& e) {
@@ -94,6 +97,26 @@ eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
     s.frames = eval::frame_rows(*s.trajectory, est);
     s.failure = eval::detect_failure(s.frames, est.poses, {}, c.failure);
     return s;
+}
+
+/// The files of file mode with their SHA-256 (of the bag file for bag:FILE:TOPIC).
+std::vector<eval::InputFile> input_files(const Options& o) {
+    std::vector<eval::InputFile> files;
+    const std::pair<const char*, const std::string*> named[] = {
+        {"gt", &o.gt}, {"est", &o.est}, {"gt_times", &o.gt_times}, {"est_times", &o.est_times}};
+    for (const auto& [role, path] : named) {
+        if (path->empty()) continue;
+        bag::BagSpec spec;
+        const std::string file = bag::parse_bag_spec(*path, spec) ? spec.file : *path;
+        eval::InputFile f{role, *path, "", 0};
+        try {
+            f.sha256 = stream::sha256_file(file, &f.bytes);
+        } catch (const std::runtime_error& e) {
+            throw Failure(e.what());
+        }
+        files.push_back(f);
+    }
+    return files;
 }
 
 eval::Summary stream_mode(const Options& o, const eval::StreamEvalConfig& c, const cli::StreamOptions& io,
@@ -152,6 +175,8 @@ int main(int argc, char** argv) {
         app.add_flag("--all-pairs", o.all_pairs, "RPE over every pair at the step, not consecutive ones");
         app.add_flag("--kitti", o.kitti, "KITTI segment errors (100..800 m)");
         app.add_flag("--json", o.json, "print one JSON document (schema slamfuse.eval/1)");
+        app.add_flag("--json-errors", o.json_errors,
+                     "with --json: also the per-pair APE and RPE series (slam-compare's box plots)");
         app.add_option("--per-frame", o.per_frame, "write one CSV row per estimated frame to FILE");
         app.add_option(
             "--plot", o.plot_dir,
@@ -179,7 +204,10 @@ int main(int argc, char** argv) {
         if (file && !o.emit.empty()) throw UsageError("--emit-stream needs stream mode (no --gt/--est)");
         const eval::StreamEvalConfig config = config_of(o);
 
-        const eval::Summary summary = file ? file_mode(o, config) : stream_mode(o, config, io, argc, argv);
+        eval::Summary summary = file ? file_mode(o, config) : stream_mode(o, config, io, argc, argv);
+        summary.provenance = {"slam-eval", kVersion, o.associate,
+                              file ? input_files(o) : std::vector<eval::InputFile>{}};
+        summary.keep_errors = o.json_errors;
         for (const auto& w : summary.warnings)
             cli::warn(w);
         if (!o.per_frame.empty()) {

@@ -1,0 +1,130 @@
+#include "stream/sha256.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <stdexcept>
+#include <unistd.h>
+#include <vector>
+
+namespace slamfuse::stream {
+
+namespace {
+
+constexpr std::array<std::uint32_t, 64> kK = {
+    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+
+std::uint32_t rotr(std::uint32_t x, int n) {
+    return (x >> n) | (x << (32 - n));
+}
+
+/// FIPS 180-4 section 6.2: the hash state fed 64-byte blocks, then padded with 1, zeros and the bit length.
+struct Sha256 {
+    std::array<std::uint32_t, 8> h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                                   0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+    std::array<unsigned char, 64> block{};
+    std::size_t used = 0;
+    std::uint64_t total = 0;
+
+    void compress() {
+        std::array<std::uint32_t, 64> w{};
+        for (int t = 0; t < 16; ++t)
+            w[t] = std::uint32_t(block[4 * t]) << 24 | std::uint32_t(block[4 * t + 1]) << 16 |
+                   std::uint32_t(block[4 * t + 2]) << 8 | block[4 * t + 3];
+        for (int t = 16; t < 64; ++t) {
+            const std::uint32_t s0 = rotr(w[t - 15], 7) ^ rotr(w[t - 15], 18) ^ (w[t - 15] >> 3);
+            const std::uint32_t s1 = rotr(w[t - 2], 17) ^ rotr(w[t - 2], 19) ^ (w[t - 2] >> 10);
+            w[t] = w[t - 16] + s0 + w[t - 7] + s1;
+        }
+        auto [a, b, c, d, e, f, g, hh] = h;
+        for (int t = 0; t < 64; ++t) {
+            const std::uint32_t t1 =
+                hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + kK[t] + w[t];
+            const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+            hh = g;
+            g = f;
+            f = e;
+            e = d + t1;
+            d = c;
+            c = b;
+            b = a;
+            a = t1 + t2;
+        }
+        const std::array<std::uint32_t, 8> add{a, b, c, d, e, f, g, hh};
+        for (int i = 0; i < 8; ++i)
+            h[i] += add[i];
+    }
+
+    void update(const unsigned char* p, std::size_t n) {
+        total += n;
+        while (n > 0) {
+            const std::size_t take = std::min(n, block.size() - used);
+            std::memcpy(block.data() + used, p, take);
+            used += take;
+            p += take;
+            n -= take;
+            if (used == block.size()) {
+                compress();
+                used = 0;
+            }
+        }
+    }
+
+    std::string hex() {
+        const std::uint64_t bits = total * 8;
+        const unsigned char one = 0x80, zero = 0;
+        update(&one, 1);
+        while (used != 56)
+            update(&zero, 1);
+        for (int i = 7; i >= 0; --i) {
+            const auto byte = static_cast<unsigned char>(bits >> (8 * i));
+            update(&byte, 1);
+        }
+        static const char* digits = "0123456789abcdef";
+        std::string out;
+        for (std::uint32_t word : h)
+            for (int shift = 28; shift >= 0; shift -= 4)
+                out += digits[(word >> shift) & 15];
+        return out;
+    }
+};
+
+} // namespace
+
+std::string sha256_hex(const void* data, std::size_t size) {
+    Sha256 s;
+    s.update(static_cast<const unsigned char*>(data), size);
+    return s.hex();
+}
+
+std::string sha256_file(const std::string& path, std::uint64_t* bytes) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw std::runtime_error(path + ": " + std::strerror(errno));
+    Sha256 s;
+    std::vector<unsigned char> buffer(1 << 16);
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int err = errno;
+            ::close(fd);
+            throw std::runtime_error(path + ": " + std::strerror(err));
+        }
+        if (n == 0) break;
+        s.update(buffer.data(), static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+    if (bytes) *bytes = s.total;
+    return s.hex();
+}
+
+} // namespace slamfuse::stream

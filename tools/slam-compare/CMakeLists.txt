@@ -1,0 +1,5 @@
+if(NOT TARGET slam_plot)
+  add_subdirectory(${CMAKE_SOURCE_DIR}/lib/plot ${CMAKE_BINARY_DIR}/lib/plot)
+endif()
+add_executable(slam-compare main.cpp)
+target_link_libraries(slam-compare PRIVATE slam_cli slam_eval slam_plot)
