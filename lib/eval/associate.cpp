@@ -123,7 +123,8 @@ Matched by_interpolation(const Trajectory& gt, const Trajectory& est, std::int64
 
 } // namespace
 
-Matched associate(const Trajectory& gt, const Trajectory& est, const AssociateOptions& options) {
+Matched associate(const Trajectory& gt, const Trajectory& est, const AssociateOptions& options,
+                  std::int64_t est_offset_ns) {
     Association method = options.method;
     if (method == Association::Frame)
         throw std::invalid_argument("association by frame id needs stream mode (see ground_truth_of_frames)");
@@ -146,14 +147,25 @@ Matched associate(const Trajectory& gt, const Trajectory& est, const AssociateOp
         throw std::runtime_error(est.source + " has no timestamps (KITTI): give --est-times");
     if (!(options.max_dt >= 0)) throw std::invalid_argument("--max-dt must be >= 0");
     const auto max_dt = static_cast<std::int64_t>(std::llround(options.max_dt * 1e9));
-    switch (method) {
-    case Association::Greedy:
-        return by_greedy(gt, est, max_dt);
-    case Association::Interpolate:
-        return by_interpolation(gt, est, max_dt);
-    default:
-        return by_nearest(gt, est, max_dt);
-    }
+    const auto by_time = [&](const Trajectory& e) {
+        switch (method) {
+        case Association::Greedy:
+            return by_greedy(gt, e, max_dt);
+        case Association::Interpolate:
+            return by_interpolation(gt, e, max_dt);
+        default:
+            return by_nearest(gt, e, max_dt);
+        }
+    };
+    if (est_offset_ns == 0) return by_time(est);
+    // evo shifts a copy of the stamps for matching only: pair on t + offset, report t.
+    Trajectory shifted = est;
+    for (auto& t : shifted.stamps_ns)
+        t += est_offset_ns;
+    Matched m = by_time(shifted);
+    for (auto& t : m.stamp_ns)
+        t -= est_offset_ns;
+    return m;
 }
 
 Trajectory ground_truth_of_frames(const Trajectory& gt, const std::vector<std::uint64_t>& gt_frames,

@@ -36,9 +36,11 @@ struct Matched {
 };
 
 /// Throws std::runtime_error when a trajectory has no stamps but the other has (or lengths differ for
-/// Index). Chooses Index automatically when neither has stamps.
+/// Index). Chooses Index automatically when neither has stamps. `est_offset_ns` is added to every
+/// estimate stamp before pairing by time (evo's --t_offset: t_est + offset ~ t_gt); the pairs keep the
+/// estimate's own stamps. Index ignores it.
 Matched associate(const geometry::Trajectory& gt, const geometry::Trajectory& est,
-                  const AssociateOptions& options);
+                  const AssociateOptions& options, std::int64_t est_offset_ns = 0);
 
 /// For Association::Frame: the ground truth re-stamped at each estimate's stamp, taken from the estimate's
 /// own frame (the frame's ground-truth pose nearest in time); exact-time pairing then matches them.
