@@ -23,14 +23,17 @@ std::string to_string(Alignment a) {
         return "sim3";
     case Alignment::Scale:
         return "scale";
+    case Alignment::PosYaw:
+        return "posyaw";
     }
     return "?";
 }
 
 Alignment alignment_from_string(const std::string& name) {
-    for (auto a : {Alignment::None, Alignment::Origin, Alignment::Se3, Alignment::Sim3, Alignment::Scale})
+    for (auto a : {Alignment::None, Alignment::Origin, Alignment::Se3, Alignment::Sim3, Alignment::Scale,
+                   Alignment::PosYaw})
         if (to_string(a) == name) return a;
-    throw std::invalid_argument("unknown alignment '" + name + "' (se3, sim3, scale, origin, none)");
+    throw std::invalid_argument("unknown alignment '" + name + "' (se3, sim3, scale, posyaw, origin, none)");
 }
 
 Sim3 umeyama(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
@@ -99,6 +102,36 @@ double alignment_spread(const std::vector<Pose3>& gt, const std::vector<Pose3>& 
     return std::min(line_spread(g), line_spread(e));
 }
 
+double best_yaw(const Eigen::Matrix3d& C) {
+    const double A = C(0, 1) - C(1, 0), B = C(0, 0) + C(1, 1);
+    if (A == 0 && B == 0)
+        throw std::runtime_error("cannot align posyaw: no horizontal motion (or orientation) to fix the yaw");
+    return std::atan2(A, B);
+}
+
+Sim3 posyaw_alignment(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, long first_n) {
+    Sim3 S;
+    if (first_n == 1) {
+        S.rotation = Eigen::AngleAxisd(best_yaw(est[0].linear() * gt[0].linear().transpose()),
+                                       Eigen::Vector3d::UnitZ())
+                         .toRotationMatrix();
+        S.translation = gt[0].translation() - S.rotation * est[0].translation();
+        return S;
+    }
+    const std::size_t n = pairs_used(est.size(), {Alignment::PosYaw, first_n});
+    Eigen::Vector3d mu_e = Eigen::Vector3d::Zero(), mu_g = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+        mu_e += est[i].translation(), mu_g += gt[i].translation();
+    mu_e /= static_cast<double>(n);
+    mu_g /= static_cast<double>(n);
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+        C += (est[i].translation() - mu_e) * (gt[i].translation() - mu_g).transpose();
+    S.rotation = Eigen::AngleAxisd(best_yaw(C), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    S.translation = mu_g - S.rotation * mu_e;
+    return S;
+}
+
 Sim3 alignment(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, const AlignOptions& options) {
     if (gt.empty()) throw std::runtime_error("no pairs to align");
     const std::size_t n = pairs_used(est.size(), options);
@@ -123,6 +156,8 @@ Sim3 alignment(const std::vector<Pose3>& gt, const std::vector<Pose3>& est, cons
         S.scale = U.scale;
         return S;
     }
+    case Alignment::PosYaw:
+        return posyaw_alignment(gt, est, options.first_n);
     }
     return S;
 }

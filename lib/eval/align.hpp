@@ -13,6 +13,7 @@ enum class Alignment {
     Se3,    // Umeyama rotation and translation on positions
     Sim3,   // Umeyama rotation, translation and scale (monocular)
     Scale,  // only Umeyama's scale, applied about the origin (evo --correct_scale without -a)
+    PosYaw, // rpg_trajectory_evaluation's posyaw: translation and a rotation about z (gravity), 4 DoF
 };
 std::string to_string(Alignment a);
 Alignment alignment_from_string(const std::string& name); // throws std::invalid_argument
@@ -43,6 +44,18 @@ inline constexpr double kDegenerateSpread = 0.01;
 /// (its first_n pairs), for the methods that estimate a rotation (se3, sim3); NaN for the others.
 double alignment_spread(const std::vector<geometry::Pose3>& gt, const std::vector<geometry::Pose3>& est,
                         const AlignOptions& options);
+
+/// rpg's get_best_yaw: the theta maximising tr(Rz(theta) C), with A = C01 - C10, B = C00 + C11:
+/// tr(Rz C) = B cos(theta) + A sin(theta) + C22, so theta = atan2(A, B) (rpg writes pi/2 - atan2(B, A),
+/// the same angle). Throws std::runtime_error when A = B = 0 (no horizontal information).
+double best_yaw(const Eigen::Matrix3d& C);
+
+/// rpg's alignPositionYaw, gt ~ Rz(theta) est + t. With first_n = 1 (rpg's n_aligned = 1), from the
+/// first poses: C = R_est0 R_gt0^T, t = p_gt0 - Rz p_est0. Otherwise Umeyama without scale and with the
+/// rotation restricted to yaw over the first_n (or all) pairs: C = sum (e_i - mu_e)(g_i - mu_g)^T,
+/// t = mu_g - Rz mu_e.
+geometry::Sim3 posyaw_alignment(const std::vector<geometry::Pose3>& gt,
+                                const std::vector<geometry::Pose3>& est, long first_n);
 
 /// The transform to apply to the estimates (geometry::apply) for the chosen method.
 geometry::Sim3 alignment(const std::vector<geometry::Pose3>& gt, const std::vector<geometry::Pose3>& est,
