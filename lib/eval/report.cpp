@@ -26,6 +26,26 @@ ordered_json stats_json(const Statistics& s) {
             {"sse", number(s.sse)},       {"n", s.n}};
 }
 
+ordered_json kitti_json(const KittiResult& k) {
+    ordered_json per = ordered_json::array();
+    for (const auto& l : k.per_length)
+        per.push_back({{"length_m", l.length},
+                       {"segments", l.segments},
+                       {"t_err_pct", number(l.t_err_pct)},
+                       {"r_err_deg_per_100m", number(l.r_err_deg_per_100m)}});
+    ordered_json speed = ordered_json::array();
+    for (const auto& v : k.per_speed)
+        speed.push_back({{"speed_mps", v.speed_mps},
+                         {"segments", v.segments},
+                         {"t_err_pct", number(v.t_err_pct)},
+                         {"r_err_deg_per_100m", number(v.r_err_deg_per_100m)}});
+    return {{"segments", k.segments},
+            {"t_err_pct", number(k.t_err_pct)},
+            {"r_err_deg_per_100m", number(k.r_err_deg_per_100m)},
+            {"per_length", per},
+            {"per_speed", speed}};
+}
+
 ordered_json trajectory_json(const TrajectoryResult& r, ordered_json& j) {
     j["pairs"] = r.matched.size();
     j["association"] = to_string(r.association);
@@ -46,19 +66,46 @@ ordered_json trajectory_json(const TrajectoryResult& r, ordered_json& j) {
     j["rpe"] = {{"pairs", r.rpe_pairs.size()},
                 {"trans", stats_json(r.rpe_trans)},
                 {"rot_deg", stats_json(r.rpe_rot)}};
-    if (r.kitti) {
-        ordered_json per = ordered_json::array();
-        for (const auto& l : r.kitti->per_length)
-            per.push_back({{"length_m", l.length},
-                           {"segments", l.segments},
-                           {"t_err_pct", number(l.t_err_pct)},
-                           {"r_err_deg_per_100m", number(l.r_err_deg_per_100m)}});
-        j["kitti"] = {{"segments", r.kitti->segments},
-                      {"t_err_pct", number(r.kitti->t_err_pct)},
-                      {"r_err_deg_per_100m", number(r.kitti->r_err_deg_per_100m)},
-                      {"per_length", per}};
+    if (r.kitti) j["kitti"] = kitti_json(*r.kitti);
+    if (r.subtrajectory) {
+        ordered_json lengths = ordered_json::array();
+        for (const auto& l : r.subtrajectory->lengths)
+            lengths.push_back({{"length_m", l.length},
+                               {"pairs", l.pairs},
+                               {"trans", stats_json(l.trans)},
+                               {"trans_pct", stats_json(l.trans_pct)},
+                               {"rot_deg", stats_json(l.rot_deg)},
+                               {"yaw_deg", stats_json(l.yaw_deg)},
+                               {"gravity_deg", stats_json(l.gravity_deg)},
+                               {"rot_deg_per_m", stats_json(l.rot_deg_per_m)}});
+        j["subtrajectory"] = {{"path_length_m", r.subtrajectory->path_length},
+                              {"scale", r.subtrajectory->scale},
+                              {"lengths", lengths}};
     }
     return j;
+}
+
+ordered_json settings_json(const TrajectoryConfig& c) {
+    const auto stamp = [](const std::optional<std::int64_t>& ns) {
+        return ns ? ordered_json(geometry::format_seconds(*ns)) : ordered_json(nullptr);
+    };
+    ordered_json sub = nullptr;
+    if (c.subtrajectory) {
+        sub = {{"fractions", c.subtrajectory->fractions}, {"lengths_m", c.subtrajectory->lengths_m}};
+        if (!c.subtrajectory->lengths_m.empty()) sub["fractions"] = ordered_json::array();
+    }
+    return {
+        {"association", to_string(c.associate.method)},
+        {"max_dt", c.associate.max_dt},
+        {"t_offset", static_cast<double>(c.t_offset_ns) / 1e9},
+        {"t_start", stamp(c.window.start_ns)},
+        {"t_end", stamp(c.window.end_ns)},
+        {"alignment", to_string(c.align.method)},
+        {"align_first", c.align.first_n > 0 ? ordered_json(c.align.first_n) : ordered_json(nullptr)},
+        {"plane", c.plane ? ordered_json(to_string(*c.plane)) : ordered_json(nullptr)},
+        {"rpe", {{"delta", c.rpe.delta}, {"unit", to_string(c.rpe.unit)}, {"all_pairs", c.rpe.all_pairs}}},
+        {"kitti", c.kitti},
+        {"subtrajectory", sub}};
 }
 
 std::string fmt(double v, const char* f = "%.6f") {
@@ -76,6 +123,40 @@ void stats_row(std::ostringstream& o, const std::string& name, const Statistics&
     o << buf;
 }
 
+void kitti_table(std::ostringstream& o, const KittiResult& k) {
+    o << "\nKITTI segments " << k.segments << ": t_err " << fmt(k.t_err_pct, "%.4f") << " %, r_err "
+      << fmt(k.r_err_deg_per_100m, "%.4f") << " deg/100m\n";
+    for (const auto& l : k.per_length)
+        o << "  " << fmt(l.length, "%4.0f") << " m  " << l.segments << " segments  t "
+          << fmt(l.t_err_pct, "%.4f") << " %  r " << fmt(l.r_err_deg_per_100m, "%.4f") << " deg/100m\n";
+    for (const auto& v : k.per_speed)
+        if (v.segments >= 3)
+            o << "  " << fmt(v.speed_mps, "%4.0f") << " m/s  " << v.segments << " segments  t "
+              << fmt(v.t_err_pct, "%.4f") << " %  r " << fmt(v.r_err_deg_per_100m, "%.4f") << " deg/100m\n";
+}
+
+void trajectory_table(std::ostringstream& o, const TrajectoryResult& r) {
+    o << "pairs         " << r.matched.size() << " (" << to_string(r.association) << ")\n";
+    o << "alignment     " << to_string(r.alignment_method) << ", scale " << fmt(r.alignment.scale, "%.6g")
+      << (r.alignment_degenerate ? " (DEGENERATE: nearly collinear path, APE rotation meaningless)" : "")
+      << "\n\n";
+    char head[256];
+    std::snprintf(head, sizeof head, "%-22s %10s %10s %10s %10s %10s %10s %7s\n", "metric", "rmse", "mean",
+                  "median", "std", "min", "max", "n");
+    o << head;
+    stats_row(o, "APE trans (m)", r.ape_trans);
+    stats_row(o, "APE rot (deg)", r.ape_rot);
+    stats_row(o, "RPE trans (m)", r.rpe_trans);
+    stats_row(o, "RPE rot (deg)", r.rpe_rot);
+    if (r.subtrajectory)
+        for (const auto& l : r.subtrajectory->lengths) {
+            const std::string at = " @" + fmt(l.length, "%.2f") + "m";
+            stats_row(o, "sub trans (m)" + at, l.trans);
+            stats_row(o, "sub yaw (deg)" + at, l.yaw_deg);
+        }
+    if (r.kitti) kitti_table(o, *r.kitti);
+}
+
 } // namespace
 
 std::string to_json(const Summary& s) {
@@ -84,7 +165,17 @@ std::string to_json(const Summary& s) {
     j["mode"] = s.mode;
     if (!s.gt_source.empty()) j["gt"] = s.gt_source;
     if (!s.est_source.empty()) j["est"] = s.est_source;
+    if (s.settings) j["settings"] = settings_json(*s.settings);
     if (s.trajectory) trajectory_json(*s.trajectory, j);
+    if (!s.sequences.empty()) {
+        ordered_json seqs = ordered_json::array();
+        for (const SequenceSummary& q : s.sequences) {
+            ordered_json one = {{"gt", q.gt_source}, {"est", q.est_source}};
+            seqs.push_back(trajectory_json(q.trajectory, one));
+        }
+        j["sequences"] = seqs;
+    }
+    if (s.kitti_all) j["kitti"] = kitti_json(*s.kitti_all);
     if (s.timing)
         j["timing"] = {{"frames", s.timing->frames},
                        {"compute_ms",
@@ -131,28 +222,14 @@ std::string to_table(const Summary& s) {
     std::ostringstream o;
     if (!s.gt_source.empty()) o << "ground truth  " << s.gt_source << "\n";
     if (!s.est_source.empty()) o << "estimate      " << s.est_source << "\n";
-    if (s.trajectory) {
-        const TrajectoryResult& r = *s.trajectory;
-        o << "pairs         " << r.matched.size() << " (" << to_string(r.association) << ")\n";
-        o << "alignment     " << to_string(r.alignment_method) << ", scale " << fmt(r.alignment.scale, "%.6g")
-          << (r.alignment_degenerate ? " (DEGENERATE: nearly collinear path, APE rotation meaningless)" : "")
-          << "\n\n";
-        char head[256];
-        std::snprintf(head, sizeof head, "%-22s %10s %10s %10s %10s %10s %10s %7s\n", "metric", "rmse",
-                      "mean", "median", "std", "min", "max", "n");
-        o << head;
-        stats_row(o, "APE trans (m)", r.ape_trans);
-        stats_row(o, "APE rot (deg)", r.ape_rot);
-        stats_row(o, "RPE trans (m)", r.rpe_trans);
-        stats_row(o, "RPE rot (deg)", r.rpe_rot);
-        if (r.kitti) {
-            o << "\nKITTI segments " << r.kitti->segments << ": t_err " << fmt(r.kitti->t_err_pct, "%.4f")
-              << " %, r_err " << fmt(r.kitti->r_err_deg_per_100m, "%.4f") << " deg/100m\n";
-            for (const auto& l : r.kitti->per_length)
-                o << "  " << fmt(l.length, "%4.0f") << " m  " << l.segments << " segments  t "
-                  << fmt(l.t_err_pct, "%.4f") << " %  r " << fmt(l.r_err_deg_per_100m, "%.4f")
-                  << " deg/100m\n";
-        }
+    if (s.trajectory) trajectory_table(o, *s.trajectory);
+    for (const SequenceSummary& q : s.sequences) {
+        o << "\nground truth  " << q.gt_source << "\nestimate      " << q.est_source << "\n";
+        trajectory_table(o, q.trajectory);
+    }
+    if (s.kitti_all) {
+        o << "\nall " << s.sequences.size() << " sequences:";
+        kitti_table(o, *s.kitti_all);
     }
     if (s.timing)
         o << "\ncompute       " << s.timing->frames << " frames, mean " << fmt(s.timing->mean_ms, "%.3f")

@@ -154,6 +154,7 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
 
     Summary summary;
     summary.mode = "stream";
+    summary.settings = config.trajectory;
     summary.stream = seen;
     if (c.normalised > 0)
         summary.warnings.push_back(std::to_string(c.normalised) +
@@ -172,6 +173,8 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
             TrajectoryConfig by_time = config.trajectory;
             geometry::Trajectory gt = c.gt;
             if (by_time.associate.method == Association::Frame) {
+                if (by_time.t_offset_ns != 0)
+                    throw std::invalid_argument("a time offset needs association by time, not by frame id");
                 std::size_t unmatched = 0;
                 gt = ground_truth_of_frames(c.gt, c.gt_frames, est, est_frames, unmatched);
                 by_time.associate = {Association::Nearest, 0.0};

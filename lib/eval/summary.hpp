@@ -58,10 +58,19 @@ struct StreamSeen {
     bool complete = true;
 };
 
+/// One --gt/--est pair of a file-mode run over several sequences.
+struct SequenceSummary {
+    std::string gt_source, est_source;
+    TrajectoryResult trajectory;
+};
+
 struct Summary {
     std::string mode; // "file" or "stream"
     std::string gt_source, est_source;
+    std::optional<TrajectoryConfig> settings; // what the trajectory metrics were asked for
     std::optional<TrajectoryResult> trajectory;
+    std::vector<SequenceSummary> sequences; // file mode with several pairs (then no `trajectory`)
+    std::optional<KittiResult> kitti_all;   // --kitti over them: every segment of every sequence
     std::vector<FrameRow> frames;
     std::optional<TimingSummary> timing;
     std::optional<double> peak_rss_mb;

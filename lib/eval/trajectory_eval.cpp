@@ -7,11 +7,12 @@
 
 namespace slamfuse::eval {
 
-TrajectoryResult evaluate_trajectory(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+TrajectoryResult evaluate_trajectory(const geometry::Trajectory& gt_all, const geometry::Trajectory& est,
                                      const TrajectoryConfig& config) {
     TrajectoryResult r;
+    const geometry::Trajectory gt = within(gt_all, config.window);
     r.association = (!gt.has_stamps() && !est.has_stamps()) ? Association::Index : config.associate.method;
-    r.matched = associate(gt, est, config.associate);
+    r.matched = associate(gt, est, config.associate, config.t_offset_ns);
     Matched& m = r.matched;
     if (m.size() == 0) {
         const auto span = [](const geometry::Trajectory& t) {
@@ -38,8 +39,13 @@ TrajectoryResult evaluate_trajectory(const geometry::Trajectory& gt, const geome
                       r.alignment_spread, kDegenerateSpread, to_string(config.align.method).c_str());
         r.warnings.push_back(buf);
     }
+    const Matched as_estimated = config.subtrajectory ? m : Matched{};
     for (auto& P : m.est)
         P = geometry::apply(r.alignment, P);
+    if (config.plane) {
+        project(m.gt, *config.plane);
+        project(m.est, *config.plane);
+    }
 
     r.ape = absolute_errors(m.gt, m.est);
     r.ape_trans = statistics(r.ape.trans);
@@ -56,9 +62,19 @@ TrajectoryResult evaluate_trajectory(const geometry::Trajectory& gt, const geome
     r.rpe_rot = statistics(r.rpe.rot_deg);
 
     if (config.kitti) {
-        r.kitti = kitti_segment_errors(m.gt, m.est);
+        r.kitti_segments = kitti_segments(m.gt, m.est);
+        r.kitti = kitti_summary(r.kitti_segments);
         if (r.kitti->segments == 0)
             r.warnings.push_back("no KITTI segment: the ground-truth path is shorter than 100 m");
+    }
+    if (config.subtrajectory) {
+        const std::vector<double> d = gt.distances();
+        r.subtrajectory = subtrajectory_errors(as_estimated.gt, as_estimated.est, d.empty() ? 0 : d.back(),
+                                               r.alignment.scale, *config.subtrajectory);
+        for (const auto& l : r.subtrajectory->lengths)
+            if (l.pairs == 0)
+                r.warnings.push_back("no sub-trajectory of " + std::to_string(l.length) +
+                                     " m (fewer than 2 pairs within 20 %)");
     }
     return r;
 }

@@ -16,8 +16,11 @@ using namespace slamfuse;
 namespace {
 
 struct Options {
-    std::string gt, est, gt_format = "auto", est_format = "auto", gt_times, est_times;
+    std::vector<std::string> gt, est, gt_times, est_times; // one pair per sequence
+    std::string gt_format = "auto", est_format = "auto";
     std::string associate = "auto", align = "se3", rpe_unit = "f";
+    std::string t_offset, t_start, t_end, plane, subtraj_lengths;
+    bool subtraj = false;
     double max_dt = 0.01, rpe_delta = 1;
     long align_first = -1;
     bool all_pairs = false, kitti = false, json = false, check = false, no_inputs = false,
@@ -47,6 +50,15 @@ geometry::Trajectory read(const std::string& path, const std::string& format, co
     }
 }
 
+/// Seconds as exact decimal text ("1311868164.363181", "-0.25") in nanoseconds.
+std::int64_t seconds_option(const std::string& name, const std::string& text) {
+    try {
+        return geometry::parse_scaled_1e9(text);
+    } catch (const std::invalid_argument&) {
+        throw UsageError(name + " '" + text + "' is not a number of seconds");
+    }
+}
+
 eval::StreamEvalConfig config_of(const Options& o) {
     eval::StreamEvalConfig c;
     try {
@@ -59,9 +71,26 @@ eval::StreamEvalConfig config_of(const Options& o) {
         c.trajectory.align = {eval::alignment_from_string(o.align), o.align_first};
         c.trajectory.rpe.delta = o.rpe_delta;
         c.trajectory.rpe.unit = eval::delta_unit_from_string(o.rpe_unit);
+        if (!o.plane.empty()) c.trajectory.plane = eval::plane_from_string(o.plane);
+        if (o.subtraj || !o.subtraj_lengths.empty())
+            c.trajectory.subtrajectory = o.subtraj_lengths.empty()
+                                             ? eval::SubtrajectoryOptions{}
+                                             : eval::parse_subtrajectory_lengths(o.subtraj_lengths);
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     }
+    if (!o.t_offset.empty()) {
+        c.trajectory.t_offset_ns = seconds_option("--t-offset", o.t_offset);
+        if (c.trajectory.associate.method == eval::Association::Frame ||
+            c.trajectory.associate.method == eval::Association::Index)
+            throw UsageError(
+                "--t-offset needs association by time (--associate nearest, greedy or interpolate)");
+    }
+    if (!o.t_start.empty()) c.trajectory.window.start_ns = seconds_option("--t-start", o.t_start);
+    if (!o.t_end.empty()) c.trajectory.window.end_ns = seconds_option("--t-end", o.t_end);
+    if (c.trajectory.window.start_ns && c.trajectory.window.end_ns &&
+        *c.trajectory.window.start_ns > *c.trajectory.window.end_ns)
+        throw UsageError("--t-start " + o.t_start + " is after --t-end " + o.t_end);
     if (!(o.max_dt >= 0)) throw UsageError("--max-dt must be >= 0");
     if (!(o.rpe_delta > 0)) throw UsageError("--rpe-delta must be > 0");
     if (o.align_first == 0 || o.align_first < -1) throw UsageError("--align-first must be >= 1");
@@ -73,24 +102,50 @@ eval::StreamEvalConfig config_of(const Options& o) {
     return c;
 }
 
-eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
-    eval::Summary s;
-    s.mode = "file";
-    s.gt_source = o.gt;
-    s.est_source = o.est;
-    const geometry::Trajectory gt = read(o.gt, o.gt_format, o.gt_times, s.warnings);
-    const geometry::Trajectory est = read(o.est, o.est_format, o.est_times, s.warnings);
+/// The i-th of a repeatable option given once per pair (or not at all).
+std::string nth(const std::vector<std::string>& values, std::size_t i) {
+    return values.empty() ? std::string() : values[i];
+}
+
+eval::TrajectoryResult evaluate(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                                const eval::TrajectoryConfig& config) {
     try {
-        s.trajectory = eval::evaluate_trajectory(gt, est, c.trajectory);
+        return eval::evaluate_trajectory(gt, est, config);
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     } catch (const std::runtime_error& e) {
         throw Failure(e.what());
     }
-    for (auto& w : s.trajectory->warnings)
-        s.warnings.push_back(w);
-    s.frames = eval::frame_rows(*s.trajectory, est);
-    s.failure = eval::detect_failure(s.frames, est.poses, {}, c.failure);
+}
+
+eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
+    eval::Summary s;
+    s.mode = "file";
+    s.settings = c.trajectory;
+    if (o.gt.size() == 1) {
+        s.gt_source = o.gt[0];
+        s.est_source = o.est[0];
+        const geometry::Trajectory gt = read(o.gt[0], o.gt_format, nth(o.gt_times, 0), s.warnings);
+        const geometry::Trajectory est = read(o.est[0], o.est_format, nth(o.est_times, 0), s.warnings);
+        s.trajectory = evaluate(gt, est, c.trajectory);
+        for (auto& w : s.trajectory->warnings)
+            s.warnings.push_back(w);
+        s.frames = eval::frame_rows(*s.trajectory, est);
+        s.failure = eval::detect_failure(s.frames, est.poses, {}, c.failure);
+        return s;
+    }
+    // Several sequences: each evaluated alone; KITTI over the segments of all of them, as the devkit.
+    std::vector<eval::KittiSegment> all;
+    for (std::size_t i = 0; i < o.gt.size(); ++i) {
+        const geometry::Trajectory gt = read(o.gt[i], o.gt_format, nth(o.gt_times, i), s.warnings);
+        const geometry::Trajectory est = read(o.est[i], o.est_format, nth(o.est_times, i), s.warnings);
+        eval::SequenceSummary q{o.gt[i], o.est[i], evaluate(gt, est, c.trajectory)};
+        for (auto& w : q.trajectory.warnings)
+            s.warnings.push_back(o.est[i] + ": " + w);
+        all.insert(all.end(), q.trajectory.kitti_segments.begin(), q.trajectory.kitti_segments.end());
+        s.sequences.push_back(std::move(q));
+    }
+    if (c.trajectory.kitti) s.kitti_all = eval::kitti_summary(all);
     return s;
 }
 
@@ -130,25 +185,46 @@ int main(int argc, char** argv) {
         Options o;
         cli::StreamOptions io;
         cli::add_input(app, io);
-        app.add_option("--gt", o.gt, "ground-truth trajectory file (file mode)");
-        app.add_option("--est", o.est, "estimated trajectory file (file mode)");
+        app.add_option("--gt", o.gt,
+                       "ground-truth trajectory file (file mode); repeat with --est per sequence")
+            ->allow_extra_args(false);
+        app.add_option("--est", o.est, "estimated trajectory file (file mode), paired with the --gt in order")
+            ->allow_extra_args(false);
         app.add_option("--gt-format", o.gt_format, "auto, tum, kitti, euroc")->capture_default_str();
         app.add_option("--est-format", o.est_format, "auto, tum, kitti, euroc")->capture_default_str();
-        app.add_option("--gt-times", o.gt_times, "times file (seconds, one a line) for a KITTI ground truth");
-        app.add_option("--est-times", o.est_times, "times file (seconds, one a line) for a KITTI estimate");
+        app.add_option("--gt-times", o.gt_times,
+                       "times file (seconds, one a line) for a KITTI ground truth (once per --gt)")
+            ->allow_extra_args(false);
+        app.add_option("--est-times", o.est_times,
+                       "times file (seconds, one a line) for a KITTI estimate (once per --est)")
+            ->allow_extra_args(false);
         app.add_option("--max-dt", o.max_dt, "largest time difference of an associated pair, seconds")
             ->capture_default_str();
         app.add_option("--associate", o.associate,
                        "auto (frame in stream mode, nearest in file mode), frame (same frame id), nearest "
                        "(evo), greedy (TUM associate.py), interpolate, index")
             ->capture_default_str();
-        app.add_option("--align", o.align, "se3, sim3, scale, origin, none")->capture_default_str();
+        app.add_option("--t-offset", o.t_offset,
+                       "seconds added to the estimate's stamps before association (evo --t_offset)");
+        app.add_option("--t-start", o.t_start,
+                       "use the ground truth from this absolute stamp on, seconds (evo --t_start)");
+        app.add_option("--t-end", o.t_end,
+                       "use the ground truth up to this absolute stamp, seconds (evo --t_end)");
+        app.add_option("--align", o.align, "se3, sim3, scale, posyaw (rpg: translation + yaw), origin, none")
+            ->capture_default_str();
         app.add_option("--align-first", o.align_first, "estimate the alignment from the first N pairs only");
         app.add_option("--rpe-delta", o.rpe_delta, "RPE step")->capture_default_str();
         app.add_option("--rpe-unit", o.rpe_unit, "RPE step unit: f (frames), m, s, deg")
             ->capture_default_str();
         app.add_flag("--all-pairs", o.all_pairs, "RPE over every pair at the step, not consecutive ones");
-        app.add_flag("--kitti", o.kitti, "KITTI segment errors (100..800 m)");
+        app.add_option("--project-to-plane", o.plane,
+                       "xy, xz or yz: project both trajectories onto the plane after the alignment (evo)");
+        app.add_flag("--kitti", o.kitti, "KITTI segment errors (100..800 m, and by speed)");
+        app.add_flag(
+            "--subtraj", o.subtraj,
+            "rpg_trajectory_evaluation's relative errors over sub-trajectories of 10..50 % of the path");
+        app.add_option("--subtraj-lengths", o.subtraj_lengths,
+                       "sub-trajectory lengths: metres (5,10) or percentages of the path (10%,20%)");
         app.add_flag("--json", o.json, "print one JSON document (schema slamfuse.eval/1)");
         app.add_option("--per-frame", o.per_frame, "write one CSV row per estimated frame to FILE");
         app.add_option("--emit-stream", o.emit,
@@ -169,7 +245,16 @@ int main(int argc, char** argv) {
         if (!cli::parse(app, argc, argv, code)) return code;
         const bool file = !o.gt.empty() || !o.est.empty();
         if (file && (o.gt.empty() || o.est.empty())) throw UsageError("file mode needs both --gt and --est");
+        if (o.gt.size() != o.est.size())
+            throw UsageError("give one --est per --gt (" + std::to_string(o.gt.size()) + " --gt, " +
+                             std::to_string(o.est.size()) + " --est)");
+        for (const auto* times : {&o.gt_times, &o.est_times})
+            if (!times->empty() && times->size() != o.gt.size())
+                throw UsageError("give --gt-times and --est-times once per --gt/--est pair, or not at all");
         if (file && !o.emit.empty()) throw UsageError("--emit-stream needs stream mode (no --gt/--est)");
+        if (o.gt.size() > 1 &&
+            (!o.per_frame.empty() || o.check || o.fail_ape || o.fail_rpe || o.fail_stuck || o.fail_time))
+            throw UsageError("--per-frame, --check and --fail-* need a single --gt/--est pair");
         const eval::StreamEvalConfig config = config_of(o);
 
         const eval::Summary summary = file ? file_mode(o, config) : stream_mode(o, config, io, argc, argv);
