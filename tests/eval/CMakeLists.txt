@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-set(eval_test_sources reference_test.cpp metrics_test.cpp cli_test.cpp stream_test.cpp input_metrics_test.cpp)
+set(eval_test_sources reference_test.cpp metrics_test.cpp options_test.cpp cli_test.cpp stream_test.cpp
+                      input_metrics_test.cpp)
 # The image-metrics pipelines (slam-convert | slam-fuzz | slam-run gt | slam-eval) whenever those tools are built.
 set(eval_pipeline_tools slam-convert slam-fuzz slam-run)
 set(eval_pipeline ON)

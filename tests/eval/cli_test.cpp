@@ -196,4 +196,62 @@ TEST_CASE("bad input: one clear line and a documented exit code") {
     check("--gt " + gt + " --est " + test::data_dir("estimates/freiburg1_xyz-ORB_kf_mono.txt") +
               " --align sim3 --align-first 2",
           1, "too few pairs for an alignment: 2 (need 3)");
+    const std::string pair = "--gt " + gt + " --est " + gt;
+    check(pair + " --t-offset 0.1s", 2, "--t-offset '0.1s' is not a number of seconds");
+    check(pair + " --t-start 1305031110 --t-end 1305031100", 2,
+          "--t-start 1305031110 is after --t-end 1305031100");
+    check(pair + " --t-start 1405031110", 1,
+          "no ground-truth pose within --t-start/--t-end: ground truth [1305031098.665900000, "
+          "1305031128.755500000] s");
+    check(pair + " --project-to-plane zx", 2, "unknown plane 'zx' (xy, xz, yz)");
+    check(pair + " --subtraj-lengths 10%,5", 2,
+          "bad --subtraj-lengths '10%,5': metres or percentages, not both");
+    check(pair + " --associate index --t-offset 1", 2, "--t-offset needs association by time");
+    check(pair + " --gt " + gt, 2, "give one --est per --gt (2 --gt, 1 --est)");
+    check(pair + " " + pair + " --per-frame x.csv", 2, "--per-frame, --check and --fail-* need a single");
+    check(pair + " " + pair + " --gt-times a.txt", 2,
+          "give --gt-times and --est-times once per --gt/--est pair");
+}
+
+TEST_CASE("--json records the new settings; several pairs give one result each") {
+    const std::string gt = test::data_dir("tum/rgbd_dataset_freiburg2_desk/groundtruth.txt");
+    const std::string est = test::data_dir("estimates/fr2_desk_ORB.txt");
+    const std::string args = " --gt " + gt + " --est " + est;
+    const test::Run r =
+        test::sh(eval_cmd("--json --t-offset -0.002 --t-start 1311868170 --t-end 1311868190.25 "
+                          "--align posyaw --align-first 5 --project-to-plane xy "
+                          "--subtraj-lengths 10%,20%" +
+                          args));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const json s = json::parse(r.out)["settings"];
+    CHECK(s["t_offset"].get<double>() == -0.002);
+    CHECK(s["t_start"] == "1311868170.000000000");
+    CHECK(s["t_end"] == "1311868190.250000000");
+    CHECK(s["alignment"] == "posyaw");
+    CHECK(s["align_first"] == 5);
+    CHECK(s["plane"] == "xy");
+    CHECK(s["subtrajectory"]["fractions"] == json::array({0.1, 0.2}));
+    CHECK(s["association"] == "nearest");
+    CHECK(s["max_dt"].get<double>() == 0.01);
+    const json d = json::parse(test::sh(eval_cmd("--json" + args)).out)["settings"];
+    CHECK(d["t_offset"].get<double>() == 0);
+    CHECK(d["t_start"].is_null());
+    CHECK(d["plane"].is_null());
+    CHECK(d["align_first"].is_null());
+    CHECK(d["subtrajectory"].is_null());
+
+    // Two pairs: each alone under "sequences" (the same numbers as a run of its own), no top-level APE.
+    const test::Run two = test::sh(eval_cmd("--json" + args + args));
+    INFO(two.err);
+    REQUIRE(two.exit_code == 0);
+    const json j = json::parse(two.out), one = json::parse(test::sh(eval_cmd("--json" + args)).out);
+    REQUIRE(j["sequences"].size() == 2);
+    CHECK(!j.contains("ape"));
+    CHECK(j["sequences"][1]["est"] == est);
+    CHECK(j["sequences"][1]["ape"] == one["ape"]);
+    CHECK(j["sequences"][0]["rpe"] == one["rpe"]);
+    const test::Run table = test::sh(eval_cmd(args + args));
+    CHECK(std::count(table.out.begin(), table.out.end(), '\n') > 20);
+    CHECK(table.out.find("estimate      " + est) != std::string::npos);
 }

@@ -1,4 +1,5 @@
-// slam-eval on the real trajectories against values from tests/eval/reference_metrics.py (numpy).
+// slam-eval on the real trajectories against values from tests/eval/reference_metrics.py (numpy), and its
+// evo / KITTI devkit / rpg options against tests/eval/reference_options.py, run here.
 #include "support.hpp"
 
 #include <cmath>
@@ -16,7 +17,7 @@ std::string quote(const std::string& s) {
 }
 
 /// Every number in `expect` must be in `got` at the same place: integers exactly, reals within 1e-6
-/// relative (1e-9 absolute).
+/// relative (1e-9 absolute), nulls as nulls.
 void compare(const json& expect, const json& got, const std::string& where) {
     if (expect.is_object()) {
         for (const auto& [k, v] : expect.items()) {
@@ -29,6 +30,9 @@ void compare(const json& expect, const json& got, const std::string& where) {
         REQUIRE(got.size() == expect.size());
         for (std::size_t i = 0; i < expect.size(); ++i)
             compare(expect[i], got[i], where + "[" + std::to_string(i) + "]");
+    } else if (expect.is_null()) {
+        INFO(where);
+        CHECK(got.is_null());
     } else if (expect.is_number_integer()) {
         INFO(where);
         CHECK(got.get<long long>() == expect.get<long long>());
@@ -72,5 +76,35 @@ TEST_CASE("real trajectories match the independent reference script") {
         compare(c["expect"], got, name);
         // Where the rotations come from quaternions, evo's acos of the trace gives the same angles.
         if (c["evo_rotation_equal"].get<bool>()) compare(c["evo_rotation"], got, name + " (evo's acos)");
+    }
+}
+
+TEST_CASE("options (t-offset, time window, plane, posyaw, KITTI by speed and over sequences, rpg "
+          "sub-trajectories) match the independent reference script") {
+    test::require_data({"tum/rgbd_dataset_freiburg2_desk", "tum/rgbd_dataset_freiburg1_xyz", "estimates",
+                        "euroc/V1_02_medium", "kitti/odometry/dataset/poses"});
+    const std::string dir = test::temp_dir();
+    const test::Run script =
+        test::sh("/usr/bin/python3 " + quote(std::string(EVAL_TEST_DIR) + "/reference_options.py") + " " +
+                 quote(test::data_dir()) + " " + quote(dir));
+    INFO(script.err);
+    REQUIRE(script.exit_code == 0);
+    const json reference = json::parse(script.out);
+    REQUIRE(reference["cases"].size() == 17);
+    for (const auto& c : reference["cases"]) {
+        const std::string name = c["name"];
+        INFO("case: " << name);
+        std::string cmd = test::bin("slam-eval") + " --json";
+        for (const auto& a : c["args"])
+            cmd += " " + quote(a.get<std::string>());
+        const test::Run run = test::sh(cmd);
+        INFO(cmd << "\n" << run.err);
+        REQUIRE(run.exit_code == 0);
+        const json got = json::parse(run.out);
+        compare(c["expect"], got, name);
+        if (c.contains("mean_of_means_t_err_pct")) { // the devkit's pooled mean is not the mean of means
+            const double pooled = got["kitti"]["t_err_pct"], means = c["mean_of_means_t_err_pct"];
+            CHECK(std::abs(pooled - means) > 0.1);
+        }
     }
 }

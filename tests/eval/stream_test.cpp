@@ -240,3 +240,36 @@ TEST_CASE(
     CHECK(bad.err.find("slam-eval: error: estimated pose at byte ") == 0);
     CHECK(bad.err.find(": quaternion norm 2.000000 is not 1") != std::string::npos);
 }
+
+TEST_CASE("stream mode: --t-offset (by time), --t-start, --project-to-plane; settings in the JSON") {
+    const std::string dir = test::temp_dir();
+    write_test_stream(dir + "/in.slf", true);
+    const auto run = [&](const std::string& args) {
+        const test::Run r = test::sh(test::bin("slam-eval") + " --json --no-input-metrics --align none " +
+                                     args + " -i " + dir + "/in.slf");
+        INFO(args << "\n" << r.err);
+        REQUIRE(r.exit_code == 0);
+        return json::parse(r.out);
+    };
+    // The estimate of frame f (x = f, y = 0.1) at 1.0 + 0.1 f s, moved 0.1 s on, meets the ground truth of
+    // frame f + 1 (x = f + 1): 9 pairs at sqrt(1.01) m.
+    const json shifted = run("--associate nearest --max-dt 0.01 --t-offset 0.1");
+    CHECK(shifted["pairs"] == kFrames - 1);
+    CHECK(shifted["ape"]["trans"]["min"].get<double>() == doctest::Approx(std::sqrt(1.01)).epsilon(1e-12));
+    CHECK(shifted["ape"]["trans"]["max"].get<double>() == doctest::Approx(std::sqrt(1.01)).epsilon(1e-12));
+    CHECK(shifted["settings"]["t_offset"].get<double>() == doctest::Approx(0.1));
+    CHECK(shifted["settings"]["association"] == "nearest");
+    // From 1.25 s (absolute): frames 3..9 (by frame id; the ground truth re-stamped at the estimates').
+    const json window = run("--t-start 1.25");
+    CHECK(window["pairs"] == 7);
+    CHECK(window["settings"]["t_start"] == "1.250000000");
+    CHECK(window["settings"]["t_end"].is_null());
+    // Onto xz the 0.1 m sideways offset (y) vanishes.
+    const json xz = run("--project-to-plane xz");
+    CHECK(xz["ape"]["trans"]["max"].get<double>() < 1e-12);
+    CHECK(xz["settings"]["plane"] == "xz");
+    CHECK(run("")["settings"]["plane"].is_null());
+    const test::Run frame = test::sh(test::bin("slam-eval") + " --t-offset 0.1 -i " + dir + "/in.slf");
+    CHECK(frame.exit_code == 2);
+    CHECK(frame.err.find("slam-eval: error: --t-offset needs association by time") == 0);
+}
