@@ -72,13 +72,21 @@ struct Provenance {
     std::vector<InputFile> inputs;
 };
 
+/// One --gt/--est pair of a file-mode run over several sequences.
+struct SequenceSummary {
+    std::string gt_source, est_source;
+    TrajectoryResult trajectory;
+};
+
 struct Summary {
-    std::string mode;                       // "file" or "stream"
-    std::optional<TrajectoryConfig> config; // the settings the trajectory metrics were computed with
+    std::string mode; // "file" or "stream"
     Provenance provenance;
     bool keep_errors = false; // to_json writes the per-pair error series
     std::string gt_source, est_source;
+    std::optional<TrajectoryConfig> settings; // what the trajectory metrics were asked for
     std::optional<TrajectoryResult> trajectory;
+    std::vector<SequenceSummary> sequences; // file mode with several pairs (then no `trajectory`)
+    std::optional<KittiResult> kitti_all;   // --kitti over them: every segment of every sequence
     std::vector<FrameRow> frames;
     std::optional<TimingSummary> timing;
     std::optional<double> peak_rss_mb;

@@ -17,7 +17,7 @@ std::string result(double ape_rmse, double rpe_rmse, const std::string& align, b
     nlohmann::json j = {
         {"schema", "slamfuse.eval/1"},
         {"mode", "file"},
-        {"settings", {{"align", {{"method", align}}}}},
+        {"settings", {{"alignment", align}}},
         {"pairs", 3},
         {"ape",
          {{"trans", {{"rmse", ape_rmse}, {"mean", 0.5}, {"median", 0.25}, {"std", nullptr}, {"max", 2}}}}},
@@ -116,10 +116,10 @@ TEST_CASE("slam-compare --plot: box plots of two real runs' errors kept by slam-
           doctest::Approx(ref["rpe"]["trans"]["rmse"].get<double>()).epsilon(1e-6));
     CHECK(j["errors"]["time_s"].size() == ape.size());
     // Every setting and the inputs with their SHA-256, as sha256sum computes it.
-    CHECK(j["settings"]["associate"]["requested"] == "auto");
-    CHECK(j["settings"]["associate"]["method"] == "nearest");
-    CHECK(j["settings"]["associate"]["max_dt_s"] == 0.01);
-    CHECK(j["settings"]["align"]["method"] == "se3");
+    CHECK(j["settings"]["association_requested"] == "auto");
+    CHECK(j["settings"]["association"] == "nearest");
+    CHECK(j["settings"]["max_dt"] == 0.01);
+    CHECK(j["settings"]["alignment"] == "se3");
     CHECK(j["settings"]["rpe"]["delta"] == 1.0);
     CHECK(j["settings"]["rpe"]["unit"] == "f");
     CHECK(j["settings"]["rpe"]["all_pairs"] == false);
