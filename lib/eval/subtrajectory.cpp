@@ -103,6 +103,7 @@ SubtrajectoryResult subtrajectory_errors(const std::vector<geometry::Pose3>& gt,
             gravity.push_back(std::sqrt(e(0) * e(0) + e(1) * e(1)));
         }
         out.trans = statistics(trans);
+        out.trans_values = trans;
         out.trans_pct = statistics(trans_pct);
         out.rot_deg = statistics(rot);
         out.yaw_deg = statistics(yaw);

@@ -25,6 +25,7 @@ struct SubtrajectoryLength {
     double length = 0; // metres
     std::size_t pairs = 0;
     Statistics trans, trans_pct, rot_deg, yaw_deg, gravity_deg, rot_deg_per_m;
+    std::vector<double> trans_values; // trans of every pair, in start order (for box plots)
 };
 
 struct SubtrajectoryResult {

@@ -1,5 +1,7 @@
 #include "plot/eval_plots.hpp"
 
+#include "eval/subtrajectory.hpp"
+
 #include "plot/gnuplot.hpp"
 #include "plot/views.hpp"
 
@@ -126,6 +128,43 @@ std::vector<EvalPlot> write_eval_plots(const std::string& dir, const eval::Traje
           << " using 1:2 with lines lw 1.5 lc rgb '#e67e22' title 'RPE translation (at the pair''s end)'\n";
     s << "unset multiplot\n";
     draw("errors_over_time", "APE and RPE over time", 1100, 700, s.str());
+
+    // Relative translation error by sub-trajectory length (rpg): the run's own --subtraj result, else rpg's
+    // default lengths (10..50 % of the path) on the aligned pairs (translation errors do not depend on a
+    // rigid alignment; a sim3 one has scaled the estimate already).
+    eval::SubtrajectoryResult sub;
+    if (r.subtrajectory) {
+        sub = *r.subtrajectory;
+    } else if (m.size() >= 2) {
+        double length = 0;
+        for (std::size_t i = 1; i < m.size(); ++i)
+            length += (m.gt[i].translation() - m.gt[i - 1].translation()).norm();
+        sub = eval::subtrajectory_errors(m.gt, m.est, length, 1.0, {});
+    }
+    std::ostringstream lengths, ticks;
+    int boxes = 0;
+    for (const eval::SubtrajectoryLength& l : sub.lengths) {
+        if (l.trans_values.empty()) continue;
+        ++boxes;
+        for (double v : l.trans_values)
+            lengths << boxes << ' ' << number(v) << '\n';
+        ticks << (boxes > 1 ? ", " : "") << quote(number(l.length) + " m") << ' ' << boxes;
+    }
+    if (boxes > 0) {
+        const std::string lengths_dat = data_dir + "/rpe_by_length.dat";
+        write_file(lengths_dat, lengths.str());
+        std::ostringstream b;
+        b << "set title " << quote(head + "relative translation error by sub-trajectory length (rpg)")
+          << "\n";
+        b << "set grid ytics\nset ylabel 'translation error (m)'\nset xlabel 'sub-trajectory length'\n";
+        b << "set style fill solid 0.35 border -1\nset style boxplot outliers pointtype 7\nset style data "
+             "boxplot\n";
+        b << "set boxwidth 0.5\nset pointsize 0.4\nunset key\nset xrange [0.3:" << boxes + 0.7 << "]\n";
+        b << "set xtics (" << ticks.str() << ")\n";
+        b << "plot for [k=1:" << boxes << "] " << quote(lengths_dat)
+          << " using (k):($1 == k ? $2 : NaN) lc rgb '#1f618d'\n";
+        draw("rpe_by_length", "Relative error by sub-trajectory length", 900, 600, b.str());
+    }
     return out;
 }
 

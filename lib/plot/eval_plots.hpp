@@ -22,6 +22,8 @@ struct EvalPlot {
 ///   ape_on_path      the top view with the aligned estimate coloured by its APE (m)
 ///   errors_over_time APE and RPE translation (m) against time (s from the first pair; pose index when
 ///                    there are no stamps)
+///   rpe_by_length    box plots of the relative translation error (m) by sub-trajectory length, as
+///                    rpg_trajectory_evaluation (the run's --subtraj lengths, else 10..50 % of the path)
 /// Throws std::runtime_error when DIR cannot be written or gnuplot fails.
 std::vector<EvalPlot> write_eval_plots(const std::string& dir, const eval::TrajectoryResult& result,
                                        const EvalPlotConfig& config = {});

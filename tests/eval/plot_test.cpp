@@ -1,6 +1,7 @@
 // slam-eval --plot DIR: the figures and the data drawn, checked against tests/eval/reference_metrics.py.
 #include "support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <doctest/doctest.h>
@@ -50,7 +51,7 @@ std::pair<unsigned, unsigned> png_size(const std::string& path) {
 
 } // namespace
 
-TEST_CASE("slam-eval --plot: four figures as PNG and SVG, the data drawn are the reference errors") {
+TEST_CASE("slam-eval --plot: five figures as PNG and SVG, the data drawn are the reference errors") {
     const std::string data = test::data_dir("estimates");
     test::require_data({"tum/rgbd_dataset_freiburg2_desk"});
     std::ifstream in(std::string(EVAL_TEST_DIR) + "/reference_values.json");
@@ -64,7 +65,8 @@ TEST_CASE("slam-eval --plot: four figures as PNG and SVG, the data drawn are the
                                  "/fr2_desk_ORB.txt --plot " + dir);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
-    for (const char* name : {"trajectory_top", "trajectory_side", "ape_on_path", "errors_over_time"}) {
+    for (const char* name :
+         {"trajectory_top", "trajectory_side", "ape_on_path", "errors_over_time", "rpe_by_length"}) {
         INFO(name);
         const auto [w, h] = png_size(dir + "/" + name + ".png");
         CHECK(w >= 900);
@@ -78,6 +80,10 @@ TEST_CASE("slam-eval --plot: four figures as PNG and SVG, the data drawn are the
     const auto ape = column(dir + "/data/pairs.dat", 7);
     CHECK(ape.size() == c["expect"]["pairs"].get<std::size_t>());
     CHECK(rmse(ape) == doctest::Approx(c["expect"]["ape"]["trans"]["rmse"].get<double>()).epsilon(1e-6));
+    // Five boxes of rpg's default lengths, 10 % to 50 % of the path.
+    const auto boxes = column(dir + "/data/rpe_by_length.dat", 1);
+    REQUIRE(!boxes.empty());
+    CHECK(*std::max_element(boxes.begin(), boxes.end()) == 5);
     const auto rpe = column(dir + "/data/rpe.dat", 2);
     CHECK(rpe.size() == c["expect"]["rpe"]["trans"]["n"].get<std::size_t>());
     CHECK(rmse(rpe) == doctest::Approx(c["expect"]["rpe"]["trans"]["rmse"].get<double>()).epsilon(1e-6));
