@@ -48,9 +48,13 @@ $(OUT)/cells/%/done:
 	  SWEEP_EVAL_ARGS='$(strip $(EVAL_FLAGS) $(EVAL_FAIL_FLAGS) $(SWEEP_EVAL_EXTRA))' \
 	  SWEEP_FUZZ_CONFIG_FLAG='$(FUZZ_CONFIG_FLAG)' SWEEP_INPUT_FLAG='$(INPUT_FLAG)' \
 	  SWEEP_OUTPUT_FLAG='$(OUTPUT_FLAG)' $(SWEEP_DIR)/run-cell.sh $(OUT)/cells/$* $(abspath $(firstword $^))
-	@echo "cell $* $$(tr '\n' ' ' < $@)"
+	@echo "cell $* $$(tr '\n' ' ' < $@)$$($(SWEEP_DIR)/progress.sh $(OUT) $(SWEEP_NCELLS) $(SWEEP_STARTED) $(SWEEP_DONE_BEFORE))"
 
 CELL_DONE := $(SWEEP_CELLS:%=$(OUT)/cells/%/done)
+# Each cell's line ends with the sweep's progress (scripts/sweep/progress.sh): cells done of all, the rate
+# of this make's cells since it began, the time left.
+SWEEP_STARTED := $(shell date +%s.%N)
+SWEEP_DONE_BEFORE := $(words $(wildcard $(CELL_DONE)))
 cells: $(CELL_DONE)
 task:
 	@test -n "$(SWEEP_CELL_$(TASK))" || { echo "sweep: no cell number $(TASK) (1..$(SWEEP_NCELLS))" >&2; exit 2; }

@@ -1,10 +1,10 @@
 #include "cli/cli.hpp"
 
+#include "cli/progress.hpp"
 #include "errors/report.hpp"
 #include "slamfuse/version.hpp"
 
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,11 +18,6 @@ namespace slamfuse::cli {
 namespace {
 
 std::string g_tool = "slamfuse";
-
-double now_s() {
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 } // namespace
 
@@ -81,6 +76,7 @@ void Output::commit() {
 
 namespace {
 void say(const char* kind, const std::string& message) {
+    clear_progress_line();
     std::fprintf(stderr, "%s: %s: %s\n", g_tool.c_str(), kind, message.c_str());
 }
 } // namespace
@@ -107,34 +103,6 @@ stream::Provenance provenance(int argc, char** argv) {
         p.started_utc = buf;
     }
     return p;
-}
-
-Progress::Progress(std::string label, std::uint64_t total)
-    : label_(std::move(label)), total_(total), enabled_(::isatty(STDERR_FILENO) != 0), started_(now_s()) {}
-
-Progress::~Progress() {
-    finish();
-}
-
-void Progress::update(std::uint64_t done) {
-    if (!enabled_) return;
-    const double t = now_s();
-    if (t - last_ < 0.2) return;
-    last_ = t;
-    shown_ = true;
-    const double rate = done / std::max(t - started_, 1e-9);
-    if (total_ > 0)
-        std::fprintf(stderr, "\r%s: %s %llu/%llu (%.0f%%, %.1f/s)   ", g_tool.c_str(), label_.c_str(),
-                     static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-                     100.0 * done / total_, rate);
-    else
-        std::fprintf(stderr, "\r%s: %s %llu (%.1f/s)   ", g_tool.c_str(), label_.c_str(),
-                     static_cast<unsigned long long>(done), rate);
-}
-
-void Progress::finish() {
-    if (shown_) std::fprintf(stderr, "\r\033[K");
-    shown_ = false;
 }
 
 } // namespace slamfuse::cli

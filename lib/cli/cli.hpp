@@ -45,28 +45,12 @@ class Output {
     bool committed_ = false;
 };
 
-/// Prints "<tool>: warning: <message>" on stderr.
+/// Prints "<tool>: warning: <message>" on stderr (after clearing a progress line, progress.hpp).
 void warn(const std::string& message);
-/// Prints "<tool>: note: <message>" on stderr.
+/// Prints "<tool>: note: <message>" on stderr (likewise).
 void note(const std::string& message);
 
 /// The provenance record of this stage: tool, version, arguments; a time only from SOURCE_DATE_EPOCH.
 stream::Provenance provenance(int argc, char** argv);
-
-/// A one-line progress indicator on stderr, only when stderr is a terminal; at most 5 updates/s.
-class Progress {
-  public:
-    explicit Progress(std::string label, std::uint64_t total = 0);
-    ~Progress();
-    void update(std::uint64_t done);
-    void finish();
-
-  private:
-    std::string label_;
-    std::uint64_t total_;
-    bool enabled_;
-    double started_, last_ = 0;
-    bool shown_ = false;
-};
 
 } // namespace slamfuse::cli

@@ -146,6 +146,7 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
         ++seen.by_type[stream::type_name(r->header.type)];
         if (r->header.frame_id != stream::kNoFrame) last_frame = r->header.frame_id;
         collect(c, reader, *r, config);
+        if (config.on_record) config.on_record(*r);
         if (r->type() == stream::RecordType::Event && r->header.frame_id == stream::kNoFrame)
             c.events.back().frame = last_frame;
     }

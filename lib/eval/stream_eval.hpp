@@ -2,9 +2,12 @@
 // Stream mode: the estimates in a stream against its ground truth, plus run and input metrics.
 #include "eval/summary.hpp"
 
+#include <functional>
+
 namespace slamfuse::stream {
 class Reader;
 class StageOutput;
+struct Record;
 } // namespace slamfuse::stream
 
 namespace slamfuse::eval {
@@ -14,6 +17,7 @@ struct StreamEvalConfig {
     FailureCriteria failure;
     bool input_metrics = true;
     int orb_features = 1000;
+    std::function<void(const stream::Record&)> on_record; // told of every record read (a progress line)
 };
 
 /// Reads the stream to its end. Ground truth: the poses of the first ground-truth sensor; estimates:

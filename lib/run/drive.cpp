@@ -47,6 +47,7 @@ class Driver {
         while (const stream::Record* r = input_.next()) {
             output_.forward(*r);
             if (stream::is_sensor_data(r->header.type)) offer(*r);
+            if (config_.on_record) config_.on_record(*r);
         }
         flush_timing();
         if (start_failure_) output_.writer().write({estimate_id(), stream::kNoFrame, 0}, *start_failure_);

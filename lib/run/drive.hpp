@@ -7,6 +7,7 @@
 #include "stream/stage.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <string>
@@ -18,6 +19,9 @@ struct DriveConfig {
     std::uint64_t from_frame = 0;    // frames before this one are forwarded, not processed
     std::uint64_t max_frames = std::numeric_limits<std::uint64_t>::max(); // frames given to the algorithm
     std::map<std::string, std::string> params; // recorded in the estimate sensor's description
+    /// Told of every input record once it is forwarded and offered (slam-run's progress line); outside
+    /// the timed region.
+    std::function<void(const stream::Record&)> on_record;
 };
 
 struct DriveSummary {

@@ -2,6 +2,7 @@
 #include "bag/bag.hpp"
 #include "bag/trajectory.hpp"
 #include "cli/options.hpp"
+#include "cli/progress.hpp"
 #include "eval/stream_eval.hpp"
 #include "geometry/trajectory_io.hpp"
 #include "stream/error.hpp"
@@ -96,7 +97,11 @@ eval::Summary file_mode(const Options& o, const eval::StreamEvalConfig& c) {
 
 eval::Summary stream_mode(const Options& o, const eval::StreamEvalConfig& c, const cli::StreamOptions& io,
                           int argc, char** argv) {
-    stream::Reader reader(cli::open_input(io.input, io.force));
+    const int in = cli::open_input(io.input, io.force);
+    cli::Progress progress = cli::stream_progress(in, io.quiet, o.emit == "-");
+    eval::StreamEvalConfig config = c;
+    config.on_record = [&progress](const stream::Record& r) { progress.record(r); };
+    stream::Reader reader(in);
     std::optional<cli::Output> file;
     std::unique_ptr<stream::Writer> writer;
     std::unique_ptr<stream::StageOutput> output;
@@ -106,8 +111,9 @@ eval::Summary stream_mode(const Options& o, const eval::StreamEvalConfig& c, con
         output = std::make_unique<stream::StageOutput>(*writer, cli::provenance(argc, argv));
     }
     try {
-        eval::Summary summary = eval::evaluate_stream(reader, c, output.get());
+        eval::Summary summary = eval::evaluate_stream(reader, config, output.get());
         if (file) file->commit();
+        progress.finish();
         return summary;
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());

@@ -1,5 +1,6 @@
 // slam-fuzz: perturb sensor data at run time from a JSON config, reproducibly (docs/fuzz-config.md).
 #include "cli/options.hpp"
+#include "cli/progress.hpp"
 #include "fuzz/catalogue.hpp"
 #include "fuzz/config.hpp"
 #include "fuzz/fuzzer.hpp"
@@ -45,6 +46,7 @@ int fuzz_stream(const fuzz::Config& config, const cli::StreamOptions& io, bool e
                 char** argv) {
     const int in = cli::open_input(io.input, io.force);
     stream::raise_pipe_size(in);
+    cli::Progress progress = cli::stream_progress(in, io.quiet || explain, io.output == "-");
     stream::Reader reader(in);
     std::optional<fuzz::StreamIndex> index;
     std::map<std::uint16_t, stream::SensorInfo> sensors;
@@ -64,10 +66,13 @@ int fuzz_stream(const fuzz::Config& config, const cli::StreamOptions& io, bool e
     cli::Output file(io.output, io.force);
     stream::Writer writer(file.fd());
     stream::StageOutput out(writer, cli::provenance(argc, argv));
-    while (const stream::Record* record = reader.next())
+    while (const stream::Record* record = reader.next()) {
         fuzzer.process(*record, reader, out);
+        progress.record(*record);
+    }
     out.finish();
     file.commit();
+    progress.finish();
     for (const auto& name : fuzzer.unmatched_sensor_names(reader.sensors()))
         cli::warn("no sensor named \"" + name + "\" in the stream; its rules did nothing");
     return kOk;

@@ -1,6 +1,7 @@
 // slam-run: drives one SLAM algorithm over a stream (built in, a local adapter process, or an adapter in a
 // container) and appends its estimate, events and per-frame timings.
 #include "cli/options.hpp"
+#include "cli/progress.hpp"
 #include "run/docker.hpp"
 #include "run/drive.hpp"
 #include "run/param_sources.hpp"
@@ -132,13 +133,17 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
         }
     }
 
-    stream::Reader reader(cli::open_input(io.input, io.force));
+    const int in = cli::open_input(io.input, io.force);
+    cli::Progress progress = cli::stream_progress(in, io.quiet, io.output == "-");
+    drive.on_record = [&progress](const stream::Record& r) { progress.record(r); };
+    stream::Reader reader(in);
     // The output drains on the writer's thread while the algorithm computes (docs/benchmarks.md).
     cli::Output file(io.output, io.force);
     stream::Writer writer(file.fd(), {.background = true});
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
     file.commit(); // the stream is complete, also after a failure of the algorithm
+    progress.finish();
     if (!summary.start_failure.empty())
         throw Failure(summary.start_failure + "; the output stream is complete", summary.start_code);
     if (summary.failures > 0)

@@ -4,6 +4,7 @@
 #include "stream/writer.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,15 @@ struct ConvertReport {
 struct ConvertContext {
     stream::Writer& writer;
     stream::Provenance provenance;
+    /// Told after each frame: frames written so far, and how many the reader will write (0: not known).
+    /// A tool's progress line (lib/cli/progress.hpp) listens here; a reader prints nothing itself.
+    std::function<void(std::uint64_t written, std::uint64_t total)> on_frame = {};
 };
+
+/// A reader's frame is written: counts it in `report` and tells `out.on_frame`.
+inline void frame_written(ConvertContext& out, ConvertReport& report, std::uint64_t total) {
+    ++report.frames;
+    if (out.on_frame) out.on_frame(report.frames, total);
+}
 
 } // namespace slamfuse::datasets

@@ -6,7 +6,8 @@
 
 namespace slamfuse::datasets {
 
-void write_stereo_frames(stream::Writer& writer, const StereoFrames& s, ConvertReport& report) {
+void write_stereo_frames(ConvertContext& out, const StereoFrames& s, ConvertReport& report) {
+    stream::Writer& writer = out.writer;
     const auto& stamps = s.left.stamps;
     const auto imu_bounds = batch_bounds(s.imu.stamps, stamps);
     const auto gt_bounds = batch_bounds(s.gt.stamps_ns, stamps);
@@ -19,14 +20,15 @@ void write_stereo_frames(stream::Writer& writer, const StereoFrames& s, ConvertR
         if (s.right)
             write_image_file(writer, stream::RecordType::Image, {kStereoRight, f, s.right->stamps[f]},
                              s.right->files[f], s.shape);
-        ++report.frames;
+        frame_written(out, report, n);
     }
     write_poses(writer, kStereoGt, n - 1, s.gt, gt_bounds[n], gt_bounds[n + 1]);
     warn_after_last_frame(imu_bounds, "IMU samples", report);
 }
 
-void write_stereo_sequence(stream::Writer& writer, const StereoFrames& frames, const StereoSensors& sensors,
+void write_stereo_sequence(ConvertContext& out, const StereoFrames& frames, const StereoSensors& sensors,
                            ConvertReport& report) {
+    stream::Writer& writer = out.writer;
     writer.write(sensors.camera(kStereoLeft));
     if (frames.right) {
         writer.write(sensors.camera(kStereoRight));
@@ -38,7 +40,7 @@ void write_stereo_sequence(stream::Writer& writer, const StereoFrames& frames, c
     if (!frames.imu.empty()) writer.write(sensors.imu());
     if (!frames.gt.empty())
         writer.write(ground_truth_sensor({.id = kStereoGt, .rate_hz = sensors.gt_rate_hz}));
-    write_stereo_frames(writer, frames, report);
+    write_stereo_frames(out, frames, report);
 }
 
 } // namespace slamfuse::datasets

@@ -35,12 +35,12 @@ struct StereoSensors {
 
 /// Describes the sensors in id order (the left camera; the right one and the pair when stereo; the IMU
 /// and the ground truth when they have data), then writes the frames (write_stereo_frames).
-void write_stereo_sequence(stream::Writer& writer, const StereoFrames& frames, const StereoSensors& sensors,
+void write_stereo_sequence(ConvertContext& out, const StereoFrames& frames, const StereoSensors& sensors,
                            ConvertReport& report);
 
 /// One frame per left image: the IMU samples and ground-truth poses up to its stamp (batch_bounds), the
 /// left and right images; poses after the last image go to the last frame, IMU samples after it are
 /// left out (a warning).
-void write_stereo_frames(stream::Writer& writer, const StereoFrames& frames, ConvertReport& report);
+void write_stereo_frames(ConvertContext& out, const StereoFrames& frames, ConvertReport& report);
 
 } // namespace slamfuse::datasets

@@ -28,8 +28,9 @@ bool interpolate(const geometry::Trajectory& gt, std::int64_t t, stream::Pose& o
 
 } // namespace
 
-void write_timed_frames(stream::Writer& writer, const FramePlan& plan, const TimedFrames& s,
+void write_timed_frames(ConvertContext& out, const FramePlan& plan, const TimedFrames& s,
                         ConvertReport& report) {
+    stream::Writer& writer = out.writer;
     std::vector<std::int64_t> imu_stamps;
     for (const auto& m : s.imu)
         imu_stamps.push_back(m.stamp_ns);
@@ -46,7 +47,7 @@ void write_timed_frames(stream::Writer& writer, const FramePlan& plan, const Tim
             write_pose(writer, kTimedGt, f, ticks[f], pose);
         for (std::size_t i = 0; i < plan.pick.size(); ++i)
             if (plan.pick[i][f] >= 0) s.write_data(i, f, std::size_t(plan.pick[i][f]));
-        ++report.frames;
+        frame_written(out, report, n);
     }
     if (!s.interpolate_gt) write_poses(writer, kTimedGt, n - 1, s.gt, gt_bounds[n], gt_bounds[n + 1]);
     warn_after_last_frame(imu_bounds, "IMU samples", report);

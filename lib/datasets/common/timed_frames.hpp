@@ -23,7 +23,7 @@ struct TimedFrames {
 
 /// The frame loop, IMU as kTimedImu and ground truth as kTimedGt; IMU samples after the last frame are
 /// left out (a warning).
-void write_timed_frames(stream::Writer& writer, const FramePlan& plan, const TimedFrames& frames,
+void write_timed_frames(ConvertContext& out, const FramePlan& plan, const TimedFrames& frames,
                         ConvertReport& report);
 
 } // namespace slamfuse::datasets

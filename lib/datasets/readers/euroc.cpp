@@ -75,8 +75,7 @@ ConvertReport convert_euroc(const EurocOptions& o, ConvertContext& out) {
                                        shape);
         },
         [&] { return euroc_imu_sensor(join(p.imu0, "sensor.yaml"), kStereoImu, "imu0"); }, 20, 200};
-    write_stereo_sequence(out.writer, {p.left, p.stereo ? &p.right : nullptr, shape, p.imu, p.gt}, sensors,
-                          report);
+    write_stereo_sequence(out, {p.left, p.stereo ? &p.right : nullptr, shape, p.imu, p.gt}, sensors, report);
     return report;
 }
 

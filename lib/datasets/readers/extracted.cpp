@@ -181,7 +181,7 @@ ConvertReport convert_extracted(const RosbagOptions& o, ConvertContext& out) {
         out.writer.write(stream::RecordMeta{kTimedLidar, f, d.stamps[n]}, stream::PointCloud{points});
     };
     const std::vector<stream::ImuSample> no_imu;
-    write_timed_frames(out.writer, p.frames, {write_data, no_imu, p.gt, o.sync_hz > 0}, report);
+    write_timed_frames(out, p.frames, {write_data, no_imu, p.gt, o.sync_hz > 0}, report);
     return report;
 }
 

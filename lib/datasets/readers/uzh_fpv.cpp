@@ -115,8 +115,7 @@ ConvertReport convert_uzh_fpv(const UzhFpvOptions& o, ConvertContext& out) {
     const StereoSensors sensors{
         [&](std::uint16_t id) { return camera_info(calib, id == kStereoLeft ? "cam0" : "cam1", id, shape); },
         [] { return imu_sensor({.id = kStereoImu, .name = "imu"}); }, 0, 0};
-    write_stereo_sequence(out.writer, {p.left, p.stereo ? &p.right : nullptr, shape, p.imu, p.gt}, sensors,
-                          report);
+    write_stereo_sequence(out, {p.left, p.stereo ? &p.right : nullptr, shape, p.imu, p.gt}, sensors, report);
     return report;
 }
 

@@ -193,7 +193,7 @@ ConvertReport generate(const GeneratorConfig& c, ConvertContext& out) {
             write_pixels(out.writer, stream::RecordType::Image, {kRight, f, stamp}, gray_r, c.camera.width,
                          c.camera.height, stream::PixelFormat::Mono8);
         }
-        ++report.frames;
+        frame_written(out, report, c.frames);
     }
     return report;
 }

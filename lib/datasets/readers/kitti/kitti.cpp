@@ -167,7 +167,7 @@ ConvertReport convert_kitti(const KittiOptions& o, ConvertContext& out) {
     const KittiIds ids = describe_sensors(out.writer, s, shapes);
     for (std::size_t f = 0; f < s.frames; ++f) {
         write_frame(out.writer, s, ids, shapes, f);
-        ++report.frames;
+        frame_written(out, report, s.frames);
     }
     return report;
 }

@@ -233,7 +233,7 @@ ConvertReport convert_bag(const RosbagOptions& o, ConvertContext& out) {
         const std::vector<stream::Point> points = bag::to_stream(c.points);
         out.writer.write(stream::RecordMeta{kTimedLidar, f, c.stamp_ns}, stream::PointCloud{points});
     };
-    write_timed_frames(out.writer, p.frames, {write_data, p.imu, p.gt, o.sync_hz > 0}, report);
+    write_timed_frames(out, p.frames, {write_data, p.imu, p.gt, o.sync_hz > 0}, report);
     return report;
 }
 

@@ -142,7 +142,7 @@ ConvertReport convert_tum(const TumOptions& o, ConvertContext& out) {
                          rgb_shape);
         write_image_file(out.writer, stream::RecordType::Depth, {kDepth, f, p.depth.stamps[j]},
                          p.depth.files[j], depth_shape, o.depth_scale);
-        ++report.frames;
+        frame_written(out, report, n);
     }
     // Ground truth after the last frame still belongs to the sequence: it goes with the last frame.
     write_poses(out.writer, kGt, n - 1, p.gt, gt_bounds[n], gt_bounds[n + 1]);
