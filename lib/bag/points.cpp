@@ -9,7 +9,19 @@ namespace slamfuse::bag {
 
 namespace {
 
-enum : std::uint8_t { kInt8 = 1, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+// 1-8 as sensor_msgs/PointField; 9 and 10 as PCL (pcl::PCLPointField), for PCD files.
+enum : std::uint8_t {
+    kInt8 = 1,
+    kUint8,
+    kInt16,
+    kUint16,
+    kInt32,
+    kUint32,
+    kFloat32,
+    kFloat64,
+    kInt64,
+    kUint64
+};
 
 template <class T> double load(const std::uint8_t* p) {
     T v;
@@ -34,9 +46,23 @@ double read(const std::uint8_t* point, const PointFieldDesc& f) {
         return load<std::uint32_t>(p);
     case kFloat32:
         return load<float>(p);
+    case kInt64:
+        return load<std::int64_t>(p);
+    case kUint64:
+        return load<std::uint64_t>(p);
     default:
         return load<double>(p);
     }
+}
+
+/// An integer field exactly (a 64-bit stamp in ns does not fit a double's 53 bits).
+std::int64_t read_integer(const std::uint8_t* point, const PointFieldDesc& f) {
+    std::int64_t v = 0;
+    if (f.datatype == kInt64 || f.datatype == kUint64)
+        std::memcpy(&v, point + f.offset, sizeof v);
+    else
+        v = static_cast<std::int64_t>(read(point, f));
+    return v;
 }
 
 bool is_float(std::uint8_t type) {
@@ -58,6 +84,8 @@ std::uint32_t size_of_datatype(std::uint8_t type) {
     case kFloat32:
         return 4;
     case kFloat64:
+    case kInt64:
+    case kUint64:
         return 8;
     default:
         throw std::invalid_argument("point field datatype " + std::to_string(type) + " is unknown");
@@ -105,12 +133,12 @@ std::vector<CloudPoint> decode_points(const std::uint8_t* data, std::size_t size
             if (q.x == 0 && q.y == 0 && q.z == 0) continue;
             if (intensity) q.intensity = float(read(p, *intensity));
             if (ring) q.ring = std::uint16_t(read(p, *ring));
-            if (time) {
+            if (time && is_float(time->datatype)) {
                 const double v = read(p, *time);
-                if (time->name == "timestamp")
-                    q.time = float(is_float(time->datatype) ? v - stamp_s : (v - double(stamp_ns)) * 1e-9);
-                else
-                    q.time = float(is_float(time->datatype) ? v : v * 1e-9);
+                q.time = float(time->name == "timestamp" ? v - stamp_s : v);
+            } else if (time) {
+                const std::int64_t v = read_integer(p, *time);
+                q.time = float(double(time->name == "timestamp" ? v - stamp_ns : v) * 1e-9);
             }
             out.push_back(q);
         }

@@ -9,7 +9,8 @@
 namespace slamfuse::bag {
 
 /// A field of a point: its name, byte offset in the point, and its type as sensor_msgs/PointField codes
-/// (1 int8, 2 uint8, 3 int16, 4 uint16, 5 int32, 6 uint32, 7 float32, 8 float64).
+/// (1 int8, 2 uint8, 3 int16, 4 uint16, 5 int32, 6 uint32, 7 float32, 8 float64), and PCL's 9 int64, 10
+/// uint64.
 struct PointFieldDesc {
     std::string name;
     std::uint32_t offset = 0;

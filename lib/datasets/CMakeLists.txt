@@ -5,6 +5,17 @@ slamfuse_add_module(image-files common/image_codec.cpp)
 target_link_libraries(slamfuse-image-files PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
 target_include_directories(slamfuse-image-files PRIVATE ${OpenCV_INCLUDE_DIRS})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# PCL's PCD reader and writer only in the module slamfuse-pcd.so (common/pcd_codec.hpp), loaded on the first
+# PCD file: libpcl_io brings VTK and OpenNI. Debian's PCLConfig.cmake drags in VTK's CMake (see
+# lib/algorithms/lidar/pcl_baselines), so the two libraries are found directly, the headers as system ones.
+find_path(SLAMFUSE_PCL_IO_INCLUDE pcl/io/pcd_io.h PATH_SUFFIXES pcl-1.14 pcl-1.13 pcl-1.12 pcl-1.11 REQUIRED)
+find_library(SLAMFUSE_LIB_pcl_io pcl_io REQUIRED)
+find_library(SLAMFUSE_LIB_pcl_common_io pcl_common REQUIRED)
+slamfuse_add_module(pcd common/pcd_codec.cpp)
+target_link_libraries(slamfuse-pcd PRIVATE ${SLAMFUSE_LIB_pcl_io} ${SLAMFUSE_LIB_pcl_common_io} Eigen3::Eigen)
+target_include_directories(slamfuse-pcd SYSTEM PRIVATE ${SLAMFUSE_PCL_IO_INCLUDE})
+# GCC 12 still warns inside the Eigen code PCL's headers instantiate (as for pcl_baselines).
+target_compile_options(slamfuse-pcd PRIVATE "$<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds;-Wno-maybe-uninitialized>")
 find_package(yaml-cpp REQUIRED) # calibration files (scripts/packages/build.txt)
 # ROS bags (lib/bag), also when SLAMFUSE_ONLY leaves that folder out.
 if(NOT TARGET slam_bag)
@@ -31,3 +42,4 @@ add_library(slam_datasets STATIC
 target_link_libraries(slam_datasets PUBLIC slam_dataset_files slam_stream slam_geometry Eigen3::Eigen
                       PRIVATE slam_modules slam_bag yaml-cpp)
 slamfuse_uses_module(slam_datasets image-files)
+slamfuse_uses_module(slam_datasets pcd)

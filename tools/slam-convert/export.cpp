@@ -1,4 +1,5 @@
-// slam-convert export: a stream's trajectory as a TUM, KITTI or EuRoC file, and its images as PNG.
+// slam-convert export: a stream's trajectory as a TUM, KITTI or EuRoC file, its images as PNG and its
+// LiDAR scans as PCD.
 #include "datasets/export/export.hpp"
 #include "datasets/common/errors.hpp"
 #include "subcommands.hpp"
@@ -30,6 +31,9 @@ int run_export(ExportCommand c) {
     if (!c.options.images_dir.empty())
         std::fprintf(stderr, "slam-convert: %zu images written to %s\n", r.images,
                      c.options.images_dir.c_str());
+    if (!c.options.clouds_dir.empty())
+        std::fprintf(stderr, "slam-convert: %zu clouds written to %s\n", r.clouds,
+                     c.options.clouds_dir.c_str());
     return kOk;
 }
 
@@ -40,7 +44,7 @@ Subcommand add_export(CLI::App& app) {
     datasets::ExportOptions& o = c->options;
     auto* cmd =
         app.add_subcommand("export", "write a stream's ground truth or estimates as a TUM, KITTI or EuRoC "
-                                     "file, and its images as PNG");
+                                     "file, its images as PNG and its LiDAR scans as PCD");
     cli::add_input(*cmd, c->io);
     cmd->add_option("--what", o.what, "gt or est")->capture_default_str();
     cmd->add_option("--format", c->format, "tum, kitti or euroc")->capture_default_str();
@@ -49,7 +53,9 @@ Subcommand add_export(CLI::App& app) {
     cmd->add_option("--sensor", o.sensor, "the pose sensor, when the stream has several");
     cmd->add_option("--times", o.times, "KITTI: also write the stamps (s) to this file");
     cmd->add_option("--images", o.images_dir, "write images as PNG to DIR/<sensor>/<frame>.png");
-    cmd->add_option("--frames", c->frames, "frame range A:B (inclusive) of the images");
+    cmd->add_option("--clouds", o.clouds_dir,
+                    "write LiDAR scans as binary PCD to DIR/<sensor>/<frame>-<sec>_<nsec>.pcd");
+    cmd->add_option("--frames", c->frames, "frame range A:B (inclusive) of the images and clouds");
     cmd->add_option("--image-sensor", o.image_sensors, "only these camera/depth sensors (repeatable)");
     return {cmd, [c] { return run_export(*c); }};
 }

@@ -2,6 +2,7 @@
 #include "errors/errors.hpp"
 
 #include "datasets/common/image_file.hpp"
+#include "datasets/common/pcd.hpp"
 #include "datasets/common/text.hpp"
 #include "geometry/se3.hpp"
 
@@ -19,6 +20,15 @@ std::pair<std::uint64_t, std::uint64_t> parse_frame_range(const std::string& tex
     if (std::sscanf(text.c_str(), "%llu:%llu", &a, &b) != 2 || b < a)
         throw UsageError("--frames wants A:B with A <= B, not '" + text + "'");
     return {a, b};
+}
+
+std::string cloud_file_name(std::uint64_t frame, std::int64_t stamp_ns) {
+    const std::int64_t sec =
+        stamp_ns >= 0 ? stamp_ns / 1'000'000'000 : -((-stamp_ns + 999'999'999) / 1'000'000'000);
+    char name[64];
+    std::snprintf(name, sizeof name, "%06llu-%lld_%09lld.pcd", static_cast<unsigned long long>(frame),
+                  static_cast<long long>(sec), static_cast<long long>(stamp_ns - sec * 1'000'000'000));
+    return name;
 }
 
 ExportReport export_stream(stream::Reader& reader, const ExportOptions& o) {
@@ -50,6 +60,13 @@ ExportReport export_stream(stream::Reader& reader, const ExportOptions& o) {
                           static_cast<unsigned long long>(r->header.frame_id));
             write_png(join(dir, file), stream::decode<stream::Image>(*r));
             ++report.images;
+        } else if (!o.clouds_dir.empty() && t == stream::RecordType::PointCloud &&
+                   r->header.frame_id >= o.first_frame && r->header.frame_id <= o.last_frame) {
+            const std::string dir = join(o.clouds_dir, reader.sensor(r->header.sensor_id).name);
+            fs::create_directories(dir);
+            write_pcd(join(dir, cloud_file_name(r->header.frame_id, r->header.stamp_ns)),
+                      stream::decode<stream::PointCloud>(*r).points);
+            ++report.clouds;
         }
     }
     if (o.output.empty()) return report;
