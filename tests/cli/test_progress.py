@@ -67,7 +67,7 @@ est = os.path.join(work, "est.slf")
 
 cases = [
     ("slam-fuzz", f"{tool('slam-fuzz')} -c {config} -i {fixture} -o {work}/fuzzed.slf", 200),
-    ("slam-run", f"{tool('slam-run')} null -i {fixture} -o {est}", 200),
+    ("slam-run", f"{tool('slam-run')} gt -i {fixture} -o {est}", 200),
     ("slam-eval", f"{tool('slam-eval')} -i {est}", 200),
     ("slam-convert", f"{tool('slam-convert')} synthetic --sensors lidar --frames 30 -o {work}/syn.slf", 30),
 ]
