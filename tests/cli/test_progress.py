@@ -54,6 +54,11 @@ def check(what, condition, seen=""):
         print("     terminal got: %r" % seen)
 
 
+def no_line(text, tool_name):
+    """Nothing of a progress line: no \r, no erase, no count (warnings and results may be there)."""
+    return "\r" not in text and "\x1b[K" not in text and not re.search(re.escape(tool_name) + r": \d+(/\d+)? frames", text)
+
+
 def drawings(seen, tool_name):
     """The texts the line showed, in order: each starts after a \\r and ends at the erase (ESC [ K)."""
     return re.findall(r"\r(" + re.escape(tool_name) + r": [^\r\n\x1b]*)\x1b\[K", seen)
@@ -86,18 +91,16 @@ for name, command, total in cases:
 
     code, seen, _ = on_terminal(command.replace(f"{name} ", f"{name} --quiet ", 1) if name != "slam-convert"
                              else command + " --quiet")
-    check(f"{name} --quiet: exit 0 and nothing on the terminal", code == 0 and seen == "", seen)
+    check(f"{name} --quiet: exit 0 and nothing of the line on the terminal", code == 0 and no_line(seen, name), seen)
 
     log = os.path.join(work, "stderr.txt")
     code = subprocess.run(["bash", "-c", command + f" 2>{log}"], stdin=subprocess.DEVNULL,
                           stdout=subprocess.DEVNULL).returncode
     text = open(log).read()
-    check(f"{name} with stderr to a file: nothing of the line", code == 0 and "\r" not in text and "frames" not in text,
-          text)
+    check(f"{name} with stderr to a file: nothing of the line", code == 0 and no_line(text, name), text)
     code = subprocess.run(["bash", "-c", command + " 2>&1 | cat"], stdin=subprocess.DEVNULL,
                           capture_output=True, text=True)
-    check(f"{name} with stderr to a pipe: nothing of the line", "\r" not in code.stdout and "frames" not in code.stdout,
-          code.stdout)
+    check(f"{name} with stderr to a pipe: nothing of the line", no_line(code.stdout, name), code.stdout)
 
 # A pipeline on one terminal: slam-fuzz hands its stream on through a pipe, so only slam-run draws, and
 # without a total (its input is a pipe).
