@@ -114,6 +114,5 @@ TEST_CASE("extracted layout: stamps from file names, bad files") {
     const auto r = test::sh(test::bin("slam-convert") + " darpa-subt " + dir + " -o " + dir + "/out.slf");
     CHECK(r.exit_code == 1);
     CHECK(r.err == "slam-convert: error: " + dir +
-                       "/pcd/7.pcd: PCL cannot read its points (fewer than WIDTH x HEIGHT, or corrupt "
-                       "compressed data)\n");
+                       "/pcd/7.pcd: PCL: Corrupted PCD file. The file is smaller than expected!\n");
 }

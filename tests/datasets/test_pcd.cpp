@@ -77,18 +77,38 @@ TEST_CASE("PCD: a truncated body and corrupt compressed data are one-line errors
         const auto size = fs::file_size(path);
         fs::resize_file(path, size - 30); // the last points (ascii: a cut line) or compressed bytes
     }
-    const test::Run r = test::sh(test::bin("slam-convert") + " darpa-subt " + dir + " -o " + dir + "/s.slf");
+    test::Run r = test::sh(test::bin("slam-convert") + " darpa-subt " + dir + " -o " + dir + "/s.slf");
     CHECK(r.exit_code == 1);
     CHECK(r.err.rfind("slam-convert: error: " + dir + "/pcd/", 0) == 0);
-    CHECK(r.err.find(".pcd: ") != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1); // PCL's own messages are not printed
+    // PCL's reason (it says it on stderr, and only warns of a cut ASCII line), in the one error line.
+    CHECK(
+        r.err.find(
+            ".pcd: PCL: Possibly malformed PCD file: point number 40 has 3 elements, but should have 6\n") !=
+        std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    for (const std::string scan : {"182590976", "282590976"}) { // then the binary, then the compressed one
+        fs::remove(dir + "/pcd/1583836591_" + scan + ".pcd");
+        r = test::sh(test::bin("slam-convert") + " darpa-subt " + dir + " -o " + dir + "/s.slf");
+        CHECK(r.exit_code == 1);
+        CHECK(r.err.find(": PCL: Corrupted PCD file. The file is smaller than expected!\n") !=
+              std::string::npos);
+    }
+    // A text file that is no PCD: PCL's reader would crash on it (no fields); one error line instead.
+    fs::remove_all(dir + "/pcd");
+    fs::create_directories(dir + "/pcd");
+    std::ofstream(dir + "/pcd/1.pcd") << "hello\n";
+    r = test::sh(test::bin("slam-convert") + " darpa-subt " + dir + " -o " + dir + "/s.slf");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err == "slam-convert: error: " + dir + "/pcd/1.pcd: not a PCD file (no FIELDS line)\n");
 }
 
 TEST_CASE("export --clouds: KITTI scans as binary PCD, as the PCD spec says, read back through PCL") {
     const std::string drive = test::data_dir("kitti/raw/2011_09_26/2011_09_26_drive_0013_sync");
     const std::string dir = test::temp_dir() + "/pcd_export";
+    fs::create_directories(dir);
     const std::string convert = test::bin("slam-convert");
-    REQUIRE(test::sh(convert + " kitti " + drive + " --no-images -o " + dir + "/s.slf").exit_code == 0);
+    const test::Run converted = test::sh(convert + " kitti " + drive + " --no-images -o " + dir + "/s.slf");
+    REQUIRE_MESSAGE(converted.exit_code == 0, converted.err);
     const test::Run r =
         test::sh(convert + " export -i " + dir + "/s.slf -o '' --clouds " + dir + "/out --frames 2:4");
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);

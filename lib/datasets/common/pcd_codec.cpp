@@ -2,39 +2,101 @@
 #include "datasets/common/pcd_codec.hpp"
 #include "modules/modules.hpp"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 namespace slamfuse::datasets {
 
 namespace {
 
-/// PCL prints its reasons on stderr; a tool prints one error line of its own instead.
-void quiet_pcl() {
+/// PCL says why it cannot read a file only on stderr (pcl::console), and some faults (a cut ASCII line)
+/// only as a warning while it returns success. Its messages go to an in-memory file while it reads, so that
+/// the tool prints one error line with PCL's reason instead. slam-convert reads on one thread.
+class PclMessages {
+  public:
+    PclMessages() {
+        std::fflush(stderr);
+        memory_ = ::memfd_create("pcl-messages", MFD_CLOEXEC);
+        saved_ = ::dup(STDERR_FILENO);
+        if (memory_ >= 0 && saved_ >= 0) ::dup2(memory_, STDERR_FILENO);
+    }
+    ~PclMessages() { restore(); }
+    /// Ends the capture; the first message of a function other than readHeader (whose warnings are the
+    /// defaults it took), without its "[pcl::...] " prefix, or "" when there was none.
+    std::string reason() {
+        restore();
+        std::string text(4096, '\0');
+        const ssize_t got = memory_ >= 0 ? ::pread(memory_, text.data(), text.size(), 0) : -1;
+        text.resize(got > 0 ? std::size_t(got) : 0);
+        for (std::size_t at = 0; at < text.size();) {
+            const std::size_t end = std::min(text.find('\n', at), text.size());
+            std::string line = text.substr(at, end - at);
+            at = end + 1;
+            if (line.find("::readHeader]") != std::string::npos) continue;
+            if (const auto close = line.find("] ");
+                line.rfind("[pcl::", 0) == 0 && close != std::string::npos)
+                line = line.substr(close + 2);
+            if (!line.empty()) return "PCL: " + line;
+        }
+        return "";
+    }
+
+  private:
+    void restore() {
+        if (saved_ < 0) return;
+        std::fflush(stderr);
+        ::dup2(saved_, STDERR_FILENO);
+        ::close(saved_);
+        saved_ = -1;
+    }
+    int memory_ = -1, saved_ = -1;
+};
+
+/// PCL prints no colour codes or info lines into the capture: warnings and errors only.
+void set_pcl_verbosity() {
     static const bool done = [] {
-        pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+        pcl::console::setVerbosityLevel(pcl::console::L_WARN);
         return true;
     }();
     (void)done;
 }
 
+const char* keep(std::string text) {
+    static thread_local std::string kept;
+    kept = std::move(text);
+    return kept.c_str();
+}
+
 const char* read(const std::string& path, PcdCloud& out) {
-    quiet_pcl();
+    set_pcl_verbosity();
     pcl::PCDReader reader;
     pcl::PCLPointCloud2 cloud;
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
     int version = 0, data_type = 0;
     unsigned int data_at = 0;
-    if (reader.readHeader(path, cloud, origin, orientation, version, data_type, data_at) < 0)
-        return "not a PCD file PCL can read (a missing or malformed header line)";
-    try {
-        if (reader.read(path, cloud, origin, orientation, version) < 0)
-            return "PCL cannot read its points (fewer than WIDTH x HEIGHT, or corrupt compressed data)";
-    } catch (const std::exception&) { // pcl::PCLException, std::bad_alloc
-        return "PCL cannot read its points (a malformed body)";
+    PclMessages messages;
+    if (reader.readHeader(path, cloud, origin, orientation, version, data_type, data_at) < 0) {
+        const std::string why = messages.reason();
+        return keep(why.empty() ? "not a PCD file PCL can read (its header)" : why);
+    }
+    // PCL's read() dereferences the first field: a header without FIELDS (any text file) would crash it.
+    if (cloud.fields.empty()) return "not a PCD file (no FIELDS line)";
+    if (std::size_t(cloud.width) * cloud.height > 0) {
+        int result = -1;
+        try {
+            result = reader.read(path, cloud, origin, orientation, version);
+        } catch (const std::exception& e) { // pcl::PCLException, std::bad_alloc
+            return keep(std::string("PCL: ") + e.what());
+        }
+        const std::string why = messages.reason();
+        if (result < 0 || !why.empty()) return keep(why.empty() ? "PCL cannot read its points" : why);
     }
     if (std::size_t(cloud.row_step) * cloud.height != cloud.data.size() ||
         std::size_t(cloud.point_step) * cloud.width != cloud.row_step)
