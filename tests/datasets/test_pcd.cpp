@@ -36,7 +36,8 @@ std::vector<Expected> parse_expected(const std::string& text) {
 
 } // namespace
 
-TEST_CASE("PCD through PCL: ascii, binary (doubles, padding, a u64 stamp) and binary_compressed scans") {
+TEST_CASE(
+    "PCD through PCL: ascii then binary (doubles with padding and a u64 stamp) then binary_compressed") {
     const std::string dir = test::temp_dir() + "/pcd_encodings";
     const test::Run written = test::sh(kScript + " write " + dir);
     REQUIRE_MESSAGE(written.exit_code == 0, written.err);
@@ -102,7 +103,7 @@ TEST_CASE("PCD: a truncated body and corrupt compressed data are one-line errors
     CHECK(r.err == "slam-convert: error: " + dir + "/pcd/1.pcd: not a PCD file (no FIELDS line)\n");
 }
 
-TEST_CASE("export --clouds: KITTI scans as binary PCD, as the PCD spec says, read back through PCL") {
+TEST_CASE("export --clouds: KITTI scans as binary PCD as the PCD spec says and read back through PCL") {
     const std::string drive = test::data_dir("kitti/raw/2011_09_26/2011_09_26_drive_0013_sync");
     const std::string dir = test::temp_dir() + "/pcd_export";
     fs::create_directories(dir);

@@ -21,7 +21,7 @@ int open_sample(const std::string& name, const test::SampleSpec& spec, bool fini
 
 } // namespace
 
-TEST_CASE("count_frames: a stream file's frames from its headers; the offset stays; none for a pipe") {
+TEST_CASE("count_frames: a stream file's frames from its headers (the offset stays) and none for a pipe") {
     test::SampleSpec spec;
     spec.frames = 37;
     const int fd = open_sample("frames.slf", spec, true);
