@@ -40,4 +40,13 @@ cmp "$out/second" "$out/missing" || { echo "the second run ran other cells than 
 find "$out/cells" -name done -printf '%h %T@\n' | sort | grep -F -x -f "$out/first" | cmp - "$out/first" ||
     { echo "a finished cell was touched again" >&2; exit 1; }
 python3 "$here/check_offset.py" "$out" "$here/offset.json"
+# Each cell's line ends with the sweep's progress (scripts/sweep/progress.sh): cells done of all, the ones
+# done before the run counted as done; under -j2 two cells may finish together, so the counts are checked
+# as a range: each above those done before, the largest all of them, each with a rate of this run's cells.
+grep '^cell ' "$out/second.log" >"$out/cell-lines"
+[ "$(wc -l <"$out/cell-lines")" -eq "$((total - finished))" ] &&
+    ! grep -v -E "\[[0-9]+/$total cells, [0-9.]+ cells/min(, [0-9:]+( s)? left)?\]\$" "$out/cell-lines" >/dev/null &&
+    [ "$(sed -E 's/.*\[([0-9]+)\/.*/\1/' "$out/cell-lines" | sort -n | head -1)" -gt "$finished" ] &&
+    [ "$(sed -E 's/.*\[([0-9]+)\/.*/\1/' "$out/cell-lines" | sort -n | tail -1)" -eq "$total" ] ||
+    { echo "the cell lines do not end with the sweep's progress:" >&2; cat "$out/cell-lines" >&2; exit 1; }
 echo "resume: $finished cells before the interruption, $(wc -l <"$out/second") after"
