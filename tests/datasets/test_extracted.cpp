@@ -1,7 +1,7 @@
 // The extracted Newer College / DARPA SubT layout (PCD scans, images, groundtruth.csv), written in the
 // test with known values; framing as for bags (docs/datasets.md).
-#include "datasets/readers/extracted.hpp"
 #include "datasets/common/text.hpp"
+#include "datasets/readers/extracted.hpp"
 #include "helpers.hpp"
 #include "support.hpp"
 
