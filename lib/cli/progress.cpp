@@ -104,7 +104,7 @@ void Progress::clear() {
     std::fputs("\r\033[K", stderr);
     std::fflush(stderr);
     on_screen_ = false;
-    drawn_at_ = -kInterval; // the next update draws at once
+    drawn_at_ = -kNever; // the next update draws at once
     if (g_on_screen == this) g_on_screen = nullptr;
 }
 
