@@ -13,15 +13,16 @@ std::unique_ptr<CLI::App> make_app(const std::string& description) {
 void add_input(CLI::App& app, StreamOptions& o) {
     app.add_option("-i,--input", o.input, "read the stream from FILE ('-' = stdin)")->capture_default_str();
     app.add_flag("--force", o.force, "read or write a binary stream on a terminal");
-    app.add_flag("-q,--quiet", o.quiet, "no progress line on stderr (drawn only on a terminal)");
 }
 
 void add_output(CLI::App& app, StreamOptions& o) {
     app.add_option("-o,--output", o.output, "write the stream to FILE ('-' = stdout)")->capture_default_str();
     if (!app.get_option_no_throw("--force"))
         app.add_flag("--force", o.force, "read or write a binary stream on a terminal");
-    if (!app.get_option_no_throw("--quiet"))
-        app.add_flag("-q,--quiet", o.quiet, "no progress line on stderr (drawn only on a terminal)");
+}
+
+void add_quiet(CLI::App& app, StreamOptions& o) {
+    app.add_flag("-q,--quiet", o.quiet, "no progress line on stderr (drawn only when it is a terminal)");
 }
 
 bool parse(CLI::App& app, int argc, char** argv, int& exit_code) {

@@ -17,10 +17,10 @@ struct StreamOptions {
 
 /// An app with the tool's description and --version.
 std::unique_ptr<CLI::App> make_app(const std::string& description);
-/// -i, --force and -q/--quiet.
 void add_input(CLI::App& app, StreamOptions& options);
-/// -o, and --force and -q/--quiet unless add_input gave them.
 void add_output(CLI::App& app, StreamOptions& options);
+/// -q/--quiet, for a tool that draws a progress line (progress.hpp).
+void add_quiet(CLI::App& app, StreamOptions& options);
 
 /// Parses; help and version print to stdout and return 0 through `exit`; errors throw UsageError.
 /// Returns true when the tool should go on.

@@ -43,6 +43,7 @@ Subcommand conversion(CLI::App* cmd, std::shared_ptr<Options> options, const Inv
                       ReaderFunction reader) {
     const auto io = std::make_shared<cli::StreamOptions>();
     cli::add_output(*cmd, *io);
+    cli::add_quiet(*cmd, *io);
     return {cmd, [=] {
                 return convert(*io, invocation,
                                [&](datasets::ConvertContext& c) { return reader(*options, c); });

@@ -136,6 +136,7 @@ int main(int argc, char** argv) {
         Options o;
         cli::StreamOptions io;
         cli::add_input(app, io);
+        cli::add_quiet(app, io);
         app.add_option("--gt", o.gt, "ground-truth trajectory file (file mode)");
         app.add_option("--est", o.est, "estimated trajectory file (file mode)");
         app.add_option("--gt-format", o.gt_format, "auto, tum, kitti, euroc")->capture_default_str();

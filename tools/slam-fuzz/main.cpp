@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
         int threads = 0;
         cli::add_input(app, io);
         cli::add_output(app, io);
+        cli::add_quiet(app, io);
         app.add_option("-c,--config", config_path, "the JSON config (docs/fuzz-config.md)");
         app.add_flag("--explain", explain, "list what would be applied to which frames; write no stream");
         app.add_flag("--list", list, "list every perturbation and its parameters");

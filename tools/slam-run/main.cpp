@@ -198,6 +198,7 @@ int main(int argc, char** argv) {
         app.add_option("--max-frames", o.drive.max_frames, "give the algorithm at most this many frames");
         cli::add_input(app, io);
         cli::add_output(app, io);
+        cli::add_quiet(app, io);
         int code = 0;
         if (!cli::parse(app, argc, argv, code)) return code;
         return run_tool(argc, argv, o, io);
