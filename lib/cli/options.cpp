@@ -21,6 +21,10 @@ void add_output(CLI::App& app, StreamOptions& o) {
         app.add_flag("--force", o.force, "read or write a binary stream on a terminal");
 }
 
+void add_quiet(CLI::App& app, StreamOptions& o) {
+    app.add_flag("-q,--quiet", o.quiet, "no progress line on stderr (drawn only when it is a terminal)");
+}
+
 bool parse(CLI::App& app, int argc, char** argv, int& exit_code) {
     try {
         app.parse(argc, argv);

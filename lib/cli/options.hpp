@@ -12,12 +12,15 @@ struct StreamOptions {
     std::string input = "-";
     std::string output = "-";
     bool force = false;
+    bool quiet = false; // no progress line
 };
 
 /// An app with the tool's description and --version.
 std::unique_ptr<CLI::App> make_app(const std::string& description);
 void add_input(CLI::App& app, StreamOptions& options);
 void add_output(CLI::App& app, StreamOptions& options);
+/// -q/--quiet, for a tool that draws a progress line (progress.hpp).
+void add_quiet(CLI::App& app, StreamOptions& options);
 
 /// Parses; help and version print to stdout and return 0 through `exit`; errors throw UsageError.
 /// Returns true when the tool should go on.

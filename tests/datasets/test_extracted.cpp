@@ -1,7 +1,7 @@
 // The extracted Newer College / DARPA SubT layout (PCD scans, images, groundtruth.csv), written in the
 // test with known values; framing as for bags (docs/datasets.md).
-#include "datasets/readers/extracted.hpp"
 #include "datasets/common/text.hpp"
+#include "datasets/readers/extracted.hpp"
 #include "helpers.hpp"
 #include "support.hpp"
 
@@ -114,6 +114,5 @@ TEST_CASE("extracted layout: stamps from file names, bad files") {
     const auto r = test::sh(test::bin("slam-convert") + " darpa-subt " + dir + " -o " + dir + "/out.slf");
     CHECK(r.exit_code == 1);
     CHECK(r.err == "slam-convert: error: " + dir +
-                       "/pcd/7.pcd: PCD DATA binary_compressed is not supported "
-                       "(ascii, binary)\n");
+                       "/pcd/7.pcd: PCL: Corrupted PCD file. The file is smaller than expected!\n");
 }
