@@ -1,5 +1,6 @@
 #include "eval/compare.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,7 +58,7 @@ ComparedRun read_one(const std::string& label, const std::string& path) {
     if (!j.is_object() || !j.contains("schema") || !j["schema"].is_string() ||
         j["schema"].get<std::string>().rfind("slamfuse.eval/", 0) != 0)
         throw std::runtime_error(path + ": not a slam-eval result (no \"schema\": \"slamfuse.eval/...\")");
-    ComparedRun run{label, path, {}, {}, {}, {}, {}, ""};
+    ComparedRun run{label, path, {}, {}, {}, {}, {}, "", "", "", ""};
     for (const CompareColumn& c : compare_columns()) {
         const json::json_pointer p(c.json_pointer);
         std::optional<double> v;
@@ -77,6 +78,18 @@ ComparedRun read_one(const std::string& label, const std::string& path) {
         throw std::runtime_error(path + ": bad \"errors\" series: " + e.what());
     }
     if (j.contains("settings")) run.settings = j["settings"].dump();
+    const auto joined = [&](const char* pointer, const char* separator) {
+        std::string out;
+        const json::json_pointer p(pointer);
+        if (j.contains(p) && j.at(p).is_array())
+            for (const json& v : j.at(p))
+                if (v.is_string()) out += (out.empty() ? "" : separator) + v.get<std::string>();
+        return out;
+    };
+    run.algorithm = joined("/stream/algorithms", ",");
+    run.perturbation = joined("/stream/perturbations", "; ");
+    if (j.contains("stream") && j["stream"].value("dataset", "") != "")
+        run.dataset = j["stream"].value("dataset", "") + "/" + j["stream"].value("sequence", "");
     return run;
 }
 
@@ -167,12 +180,27 @@ TableFormat table_format_from_string(const std::string& name) {
 
 std::string comparison_table(const Comparison& c, TableFormat f) {
     const auto& columns = compare_columns();
-    std::vector<std::string> head{"run"};
-    for (const CompareColumn& col : columns)
+    const auto any = [&](std::string ComparedRun::*field) {
+        return std::any_of(c.runs.begin(), c.runs.end(),
+                           [&](const ComparedRun& r) { return !(r.*field).empty(); });
+    };
+    const std::pair<const char*, std::string ComparedRun::*> texts[] = {
+        {"algorithm", &ComparedRun::algorithm},
+        {"dataset", &ComparedRun::dataset},
+        {"perturbation", &ComparedRun::perturbation}};
+    std::vector<std::string> head{"run"}, keys{"run"};
+    for (const auto& [name, field] : texts)
+        if (any(field)) head.push_back(name), keys.push_back(name);
+    const std::size_t first_number = head.size();
+    for (const CompareColumn& col : columns) {
         head.push_back(col.unit.empty() ? col.name : col.name + " (" + col.unit + ")");
+        keys.push_back(col.name);
+    }
     std::vector<std::vector<std::string>> rows;
     for (const ComparedRun& r : c.runs) {
         std::vector<std::string> row{r.label};
+        for (const auto& [name, field] : texts)
+            if (any(field)) row.push_back(r.*field);
         for (const auto& v : r.values)
             row.push_back(format_value(v, f));
         rows.push_back(row);
@@ -180,8 +208,8 @@ std::string comparison_table(const Comparison& c, TableFormat f) {
     std::ostringstream o;
     switch (f) {
     case TableFormat::Csv:
-        for (std::size_t k = 0; k < head.size(); ++k)
-            o << (k ? "," : "") << csv_field(k ? columns[k - 1].name : "run");
+        for (std::size_t k = 0; k < keys.size(); ++k)
+            o << (k ? "," : "") << csv_field(keys[k]);
         o << '\n';
         for (const auto& row : rows) {
             for (std::size_t k = 0; k < row.size(); ++k)
@@ -192,9 +220,9 @@ std::string comparison_table(const Comparison& c, TableFormat f) {
     case TableFormat::Markdown:
         for (const auto& h : head)
             o << "| " << h << " ";
-        o << "|\n|---";
-        for (std::size_t k = 1; k < head.size(); ++k)
-            o << "|---:";
+        o << "|\n";
+        for (std::size_t k = 0; k < head.size(); ++k)
+            o << (k < first_number ? "|---" : "|---:");
         o << "|\n";
         for (const auto& row : rows) {
             for (const auto& cell : row)
@@ -203,7 +231,8 @@ std::string comparison_table(const Comparison& c, TableFormat f) {
         }
         break;
     case TableFormat::Latex:
-        o << "\\begin{tabular}{l" << std::string(head.size() - 1, 'r') << "}\n\\hline\n";
+        o << "\\begin{tabular}{" << std::string(first_number, 'l')
+          << std::string(head.size() - first_number, 'r') << "}\n\\hline\n";
         for (std::size_t k = 0; k < head.size(); ++k)
             o << (k ? " & " : "") << latex_escape(head[k]);
         o << " \\\\\n\\hline\n";
@@ -224,7 +253,7 @@ std::string comparison_table(const Comparison& c, TableFormat f) {
         const auto line = [&](const std::vector<std::string>& cells) {
             for (std::size_t k = 0; k < cells.size(); ++k) {
                 const std::string pad(width[k] - cells[k].size(), ' ');
-                o << (k ? "  " : "") << (k ? pad + cells[k] : cells[k] + pad);
+                o << (k ? "  " : "") << (k >= first_number ? pad + cells[k] : cells[k] + pad);
             }
             o << '\n';
         };

@@ -18,7 +18,8 @@ struct ComparedRun {
     std::vector<std::optional<double>> values; // one per compare_columns(); empty: not in the result
     std::vector<double> time_s, ape_trans_m;   // --json-errors series (empty when not kept)
     std::vector<double> rpe_time_s, rpe_trans_m;
-    std::string settings; // the result's `settings` as compact JSON ("" when absent)
+    std::string settings;                         // the result's `settings` as compact JSON ("" when absent)
+    std::string algorithm, dataset, perturbation; // stream mode: what the stream said ("" when absent)
 };
 
 struct Comparison {
@@ -33,8 +34,9 @@ Comparison read_results(const std::vector<std::string>& arguments);
 
 enum class TableFormat { Text, Csv, Markdown, Latex };
 TableFormat table_format_from_string(const std::string& name); // throws std::invalid_argument
-/// One row per run, one column per compare_columns() entry (values that are absent: empty in CSV, a dash
-/// elsewhere); numbers with 6 significant digits (CSV: 17).
+/// One row per run: its label, then `algorithm`, `dataset` (DATASET/SEQUENCE) and `perturbation` when any
+/// run has them (stream-mode results), then one column per compare_columns() entry (values that are absent:
+/// empty in CSV, a dash elsewhere); numbers with 6 significant digits (CSV: 17).
 std::string comparison_table(const Comparison& c, TableFormat format);
 
 } // namespace slamfuse::eval

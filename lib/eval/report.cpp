@@ -243,10 +243,10 @@ std::string to_json(const Summary& s) {
                     {"first_frame",
                      s.failure.first_frame ? ordered_json(*s.failure.first_frame) : ordered_json(nullptr)}};
     if (s.stream) {
-        ordered_json st = {{"records", s.stream->records},
-                           {"complete", s.stream->complete},
-                           {"by_type", s.stream->by_type},
-                           {"sensors", s.stream->sensors}};
+        ordered_json st = {{"records", s.stream->records},       {"complete", s.stream->complete},
+                           {"by_type", s.stream->by_type},       {"sensors", s.stream->sensors},
+                           {"dataset", s.stream->dataset},       {"sequence", s.stream->sequence},
+                           {"algorithms", s.stream->algorithms}, {"perturbations", s.stream->perturbations}};
         j["stream"] = st;
     }
     j["warnings"] = s.warnings;

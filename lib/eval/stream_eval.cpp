@@ -5,6 +5,7 @@
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -150,8 +151,18 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
         if (r->type() == stream::RecordType::Event && r->header.frame_id == stream::kNoFrame)
             c.events.back().frame = last_frame;
     }
-    for (const auto& [id, s] : reader.sensors())
+    for (const auto& [id, s] : reader.sensors()) {
         seen.sensors.push_back(std::to_string(id) + " " + s.name + " (" + stream::to_string(s.kind) + ")");
+        if (s.kind == stream::SensorKind::Estimate && !s.algorithm.empty())
+            seen.algorithms.push_back(s.algorithm);
+    }
+    seen.dataset = reader.info().dataset;
+    seen.sequence = reader.info().sequence;
+    for (const auto& [frame, f] : c.frames)
+        if (!f.perturbation.empty() && seen.perturbations.size() < 8 &&
+            std::find(seen.perturbations.begin(), seen.perturbations.end(), f.perturbation) ==
+                seen.perturbations.end())
+            seen.perturbations.push_back(f.perturbation);
 
     Summary summary;
     summary.mode = "stream";

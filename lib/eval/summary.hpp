@@ -56,6 +56,9 @@ struct StreamSeen {
     std::map<std::string, std::uint64_t> by_type;
     std::vector<std::string> sensors; // "id name (kind)"
     bool complete = true;
+    std::string dataset, sequence;          // of the stream's info
+    std::vector<std::string> algorithms;    // of its estimate sensors
+    std::vector<std::string> perturbations; // the distinct descriptions slam-fuzz recorded (at most 8)
 };
 
 /// A file a result was computed from, as the result records it.

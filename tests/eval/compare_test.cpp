@@ -146,3 +146,19 @@ TEST_CASE("slam-compare --plot: box plots of two real runs' errors kept by slam-
     CHECK(none.err.find("no result kept its errors: make them with slam-eval --json --json-errors") !=
           std::string::npos);
 }
+
+TEST_CASE("slam-compare: stream-mode results name their algorithm, dataset and perturbation") {
+    const std::string dir = test::temp_dir();
+    write(dir + "/bright.json", R"({"frames": [{"id_range": [3, 5], "camera": ["brightness"],)"
+                                R"( "sensor_settings": {"camera": {"brightness": 40}}}]})");
+    const test::Run r = test::sh(
+        test::bin("stream-fixture") + " make --frames 10 | " + test::bin("slam-fuzz") + " -c " + dir +
+        "/bright.json | " + test::bin("slam-run") + " gt | " + test::bin("slam-eval") + " --json > " + dir +
+        "/run.json && " + test::bin("slam-compare") + " --format csv " + dir + "/run.json");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    // The fixture's stream info (tests/support: dataset "sample", sequence "seq-01"), slam-run's algorithm,
+    // and slam-fuzz's description of the config above (SLAMFuse's brightness: a delta of 40).
+    CHECK(r.out.rfind("run,algorithm,dataset,perturbation,pairs,", 0) == 0);
+    CHECK(r.out.find("\nrun,gt,sample/seq-01,brightness(delta=40),") != std::string::npos);
+}
