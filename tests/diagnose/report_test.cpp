@@ -66,6 +66,7 @@ TEST_CASE("diagnose report: opens in headless Chromium with every image loaded a
     REQUIRE(b.dom.exit_code == 0);
     CHECK(attribute(b.dom.out, "data-images") == static_cast<int>(images));
     CHECK(attribute(b.dom.out, "data-images-broken") == 0);
+    CHECK(b.dom.out.find("<table id=\"numbers\">") != std::string::npos); // the headline numbers, rendered
     CHECK_FALSE(console_messages(b.dom));
     REQUIRE(!b.screenshot.empty());
     cv::Mat gray;
