@@ -47,7 +47,18 @@ int open_input(const std::string& path, bool force) {
     return fd;
 }
 
-Output::Output(const std::string& path, bool force) : fd_(STDOUT_FILENO) {
+Output::Output(const std::string& path, bool force, const std::string& compress) : fd_(STDOUT_FILENO) {
+    const stream::Compression by_name =
+        path == "-" ? stream::Compression::None : stream::compression_of_path(path);
+    compression_ = by_name;
+    if (!compress.empty()) {
+        const auto chosen = stream::parse_compression(compress);
+        if (!chosen) throw UsageError("--compress " + compress + ": expected gzip, xz, zstd or none");
+        if (by_name != stream::Compression::None && *chosen != by_name)
+            throw UsageError("--compress " + compress + " and the name " + path + " (" +
+                             std::string(stream::compression_name(by_name)) + ") disagree");
+        compression_ = *chosen;
+    }
     if (!force && path == "-" && ::isatty(fd_))
         throw UsageError(
             "refusing to write a binary stream to a terminal: redirect it, give -o FILE, or --force");

@@ -2,6 +2,7 @@
 // Behaviour every slamfuse tool shares: errors, exit codes, terminal guards, inputs and outputs.
 #include "cli/interrupt.hpp"
 #include "errors/errors.hpp"
+#include "stream/compression.hpp"
 #include "stream/output_file.hpp"
 #include "stream/records.hpp"
 
@@ -27,14 +28,17 @@ int open_input(const std::string& path, bool force);
 /// A tool's output: "-" is stdout; else a stream::OutputFile, which appears under its name only at
 /// commit(). After an error before, what was written goes to PATH all the same (a stream without its
 /// end record, as a pipe would have passed on); an interrupting signal removes it; a SIGKILL leaves only
-/// the hidden temporary. A terminal is refused unless `force`.
+/// the hidden temporary. A terminal is refused unless `force`. Compressed by `compress` (gzip, xz, zstd,
+/// none: --compress), else by the name (`.gz`, `.xz`, `.zst`); a name that says otherwise is a UsageError.
 class Output {
   public:
-    Output(const std::string& path, bool force);
+    Output(const std::string& path, bool force, const std::string& compress = {});
     ~Output();
     Output(const Output&) = delete;
     Output& operator=(const Output&) = delete;
     int fd() const { return fd_; }
+    /// For the stream::Writer on fd(): WriterOptions::compression.
+    stream::Compression compression() const { return compression_; }
     /// Call once the last byte is written (for a stream: after its end record).
     void commit();
 
@@ -42,6 +46,7 @@ class Output {
     std::optional<stream::OutputFile> file_;
     std::optional<InterruptCleanup> cleanup_;
     int fd_ = -1;
+    stream::Compression compression_ = stream::Compression::None;
     bool committed_ = false;
 };
 

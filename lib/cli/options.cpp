@@ -16,7 +16,11 @@ void add_input(CLI::App& app, StreamOptions& o) {
 }
 
 void add_output(CLI::App& app, StreamOptions& o) {
-    app.add_option("-o,--output", o.output, "write the stream to FILE ('-' = stdout)")->capture_default_str();
+    app.add_option("-o,--output", o.output,
+                   "write the stream to FILE ('-' = stdout); FILE.gz, FILE.xz, FILE.zst compressed")
+        ->capture_default_str();
+    app.add_option("--compress", o.compress, "compress the output stream (default: by the name of -o FILE)")
+        ->check(CLI::IsMember({"gzip", "xz", "zstd", "none"}));
     if (!app.get_option_no_throw("--force"))
         app.add_flag("--force", o.force, "read or write a binary stream on a terminal");
 }

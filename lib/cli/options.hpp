@@ -11,6 +11,7 @@ namespace slamfuse::cli {
 struct StreamOptions {
     std::string input = "-";
     std::string output = "-";
+    std::string compress; // --compress: gzip, xz, zstd or none; empty = by the output's name
     bool force = false;
 };
 

@@ -38,8 +38,12 @@ const SensorInfo& Reader::sensor(std::uint16_t id) const {
 
 void Reader::read_file_header() {
     const std::size_t got = source_->ensure(sizeof(FileHeader));
-    if (got == 0) throw StreamError("empty input: expected a slamfuse stream", 0);
+    // A compressed input cut before its file header's end: a truncation, not an empty or foreign input.
+    const std::string note = got < sizeof(FileHeader) ? source_->truncation_note() : std::string();
+    if (got == 0 && note.empty()) throw StreamError("empty input: expected a slamfuse stream", 0);
     const auto* bytes = reinterpret_cast<const unsigned char*>(source_->data());
+    if (!note.empty() && std::memcmp(bytes, kMagic.data(), std::min(got, kMagic.size())) == 0)
+        throw StreamError("truncated file header: " + std::to_string(got) + " of 64 bytes" + note, 0);
     if (got >= 7 && std::memcmp(bytes, kMangledMagic, sizeof kMangledMagic) == 0)
         throw StreamError("bad magic: the stream was mangled by a text-mode transfer (CR LF became LF)", 0);
     if (got < kMagic.size() || std::memcmp(bytes, kMagic.data(), kMagic.size()) != 0)
@@ -69,10 +73,12 @@ const Record* Reader::next() {
     const std::size_t got = source_->ensure(sizeof(RecordHeader));
     if (got == 0)
         throw StreamError("truncated stream: it ends after " + std::to_string(records_) +
-                              " records without an end record",
+                              " records without an end record" + source_->truncation_note(),
                           at);
     if (got < sizeof(RecordHeader))
-        throw StreamError("truncated record header: " + std::to_string(got) + " of 64 bytes", at);
+        throw StreamError("truncated record header: " + std::to_string(got) + " of 64 bytes" +
+                              source_->truncation_note(),
+                          at);
 
     RecordHeader h;
     source_->copy(&h, sizeof h);
@@ -86,7 +92,8 @@ const Record* Reader::next() {
     if (have < total)
         throw StreamError("truncated " + type_name(h.type) + " record: its header says " +
                               std::to_string(h.payload_size) + " payload bytes, " +
-                              std::to_string(have > sizeof h ? have - sizeof h : 0) + " are present",
+                              std::to_string(have > sizeof h ? have - sizeof h : 0) + " are present" +
+                              source_->truncation_note(),
                           at);
 
     current_.header = h;
@@ -100,6 +107,7 @@ const Record* Reader::next() {
     ++records_;
 
     if (current_.type() == RecordType::End) {
+        source_->finish(); // a compressed input: its compressed data must end whole too
         complete_ = true;
         return nullptr;
     }

@@ -1,8 +1,11 @@
 #include "stream/source.hpp"
 
+#include "stream/compression.hpp"
+#include "stream/error.hpp"
 #include "stream/format.hpp"
 #include "stream/reader.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +15,7 @@
 #include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 namespace slamfuse::stream {
 namespace {
@@ -61,24 +65,19 @@ Buffer allocate(std::size_t bytes) {
     return Buffer(p);
 }
 
-class BlockSource final : public Source {
+// Blocks in one 64-byte-aligned buffer that grows only as bytes arrive; read_some() says where from.
+class BlockSource : public Source {
   public:
-    BlockSource(int fd, std::size_t block_size)
-        : fd_(fd), capacity_(padded(std::max<std::size_t>(block_size, kAlignment))),
-          buffer_(allocate(capacity_)) {
-        raise_pipe_size(fd);
-    }
+    explicit BlockSource(std::size_t block_size)
+        : capacity_(padded(std::max<std::size_t>(block_size, kAlignment))), buffer_(allocate(capacity_)) {}
     std::size_t ensure(std::size_t n) override {
         while (end_ - begin_ < n && !eof_) {
             if (end_ == capacity_) make_room(n);
-            const ssize_t got = ::read(fd_, buffer_.get() + end_, capacity_ - end_);
-            if (got > 0) {
-                end_ += static_cast<std::size_t>(got);
-            } else if (got == 0) {
+            const std::size_t got = read_some(buffer_.get() + end_, capacity_ - end_);
+            if (got > 0)
+                end_ += got;
+            else
                 eof_ = true;
-            } else if (errno != EINTR) {
-                throw std::system_error(errno, std::generic_category(), "read");
-            }
         }
         return std::min(n, end_ - begin_);
     }
@@ -89,6 +88,16 @@ class BlockSource final : public Source {
         if (begin_ == end_) begin_ = end_ = 0;
     }
     bool mapped() const override { return false; }
+    /// The bytes read and not consumed, leaving none.
+    std::vector<std::byte> take_unread() {
+        std::vector<std::byte> out(buffer_.get() + begin_, buffer_.get() + end_);
+        begin_ = end_ = 0;
+        return out;
+    }
+
+  protected:
+    /// Up to `n` bytes into `out`; 0 at the end of the input.
+    virtual std::size_t read_some(std::byte* out, std::size_t n) = 0;
 
   private:
     // Called when the buffer is full: move the unread tail to the front (records start at 64-byte
@@ -109,11 +118,67 @@ class BlockSource final : public Source {
         capacity_ = wanted;
     }
 
-    int fd_;
     std::size_t capacity_;
     Buffer buffer_;
     std::size_t begin_ = 0, end_ = 0;
     bool eof_ = false;
+};
+
+/// A pipe, a socket, or a file that is not mapped.
+class PipeSource final : public BlockSource {
+  public:
+    PipeSource(int fd, std::size_t block_size) : BlockSource(block_size), fd_(fd) { raise_pipe_size(fd); }
+
+  private:
+    std::size_t read_some(std::byte* out, std::size_t n) override {
+        for (;;) {
+            const ssize_t got = ::read(fd_, out, n);
+            if (got >= 0) return static_cast<std::size_t>(got);
+            if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "read");
+        }
+    }
+
+    int fd_;
+};
+
+/// A compressed input, decompressed block by block. Truncated data end the bytes early (the reader then
+/// reports a truncated stream, with truncation_note()); corrupt data are a StreamError at the offset of
+/// the first byte that could not be decompressed.
+class DecodingSource final : public BlockSource {
+  public:
+    DecodingSource(Compression compression, std::unique_ptr<Decoder> decoder, std::size_t block_size)
+        : BlockSource(block_size), compression_(compression), decoder_(std::move(decoder)) {}
+
+    std::string truncation_note() const override {
+        return decoder_->status() == Decoder::Status::Truncated
+                   ? " (the " + std::string(compression_name(compression_)) +
+                         " data end early: the file was cut)"
+                   : std::string();
+    }
+    void finish() override {
+        std::vector<std::byte> rest(64 * 1024);
+        while (read_some(rest.data(), rest.size()) > 0) {
+        }
+        if (decoder_->status() == Decoder::Status::Truncated)
+            throw StreamError("truncated " + std::string(compression_name(compression_)) +
+                                  " data after the end record: the file was cut",
+                              decoded_);
+    }
+
+  private:
+    std::size_t read_some(std::byte* out, std::size_t n) override {
+        const std::size_t got = decoder_->read(out, n);
+        decoded_ += got;
+        if (got == 0 && decoder_->status() == Decoder::Status::Corrupt)
+            throw StreamError("corrupt " + std::string(compression_name(compression_)) +
+                                  " data: " + decoder_->message(),
+                              decoded_);
+        return got;
+    }
+
+    Compression compression_;
+    std::unique_ptr<Decoder> decoder_;
+    std::uint64_t decoded_ = 0; // decompressed bytes so far
 };
 
 } // namespace
@@ -126,11 +191,23 @@ std::unique_ptr<Source> open_source(int fd, bool allow_mmap, std::size_t block_s
     struct stat st {};
     if (allow_mmap && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
         const off_t start = ::lseek(fd, 0, SEEK_CUR);
-        if (start >= 0 && start % static_cast<off_t>(kAlignment) == 0 && start <= st.st_size)
+        if (start >= 0 && start % static_cast<off_t>(kAlignment) == 0 && start <= st.st_size) {
+            // The first bytes by pread: the offset stays, and a plain stream's mapping is untouched.
+            std::array<std::byte, kCompressionMagicSize> first{};
+            const ssize_t got = ::pread(fd, first.data(), first.size(), start);
+            const Compression c =
+                compression_of_magic({first.data(), got > 0 ? static_cast<std::size_t>(got) : 0});
+            if (c != Compression::None)
+                return std::make_unique<DecodingSource>(c, open_decoder(c, fd, {}), block_size);
             return std::make_unique<MappedSource>(fd, static_cast<std::uint64_t>(start),
                                                   static_cast<std::uint64_t>(st.st_size));
+        }
     }
-    return std::make_unique<BlockSource>(fd, block_size);
+    auto pipe = std::make_unique<PipeSource>(fd, block_size);
+    const std::size_t got = pipe->ensure(kCompressionMagicSize);
+    const Compression c = compression_of_magic({pipe->data(), got});
+    if (c == Compression::None) return pipe;
+    return std::make_unique<DecodingSource>(c, open_decoder(c, fd, pipe->take_unread()), block_size);
 }
 
 void raise_pipe_size(int fd, int bytes) {

@@ -1,8 +1,10 @@
 #pragma once
-// Where a Reader's bytes come from: a memory mapping of a regular file, or blocks read from a pipe.
+// Where a Reader's bytes come from: a memory mapping of a regular file, blocks read from a pipe, or blocks
+// decompressed from a compressed file or pipe (compression.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 
 namespace slamfuse::stream {
 
@@ -21,6 +23,11 @@ class Source {
     /// A mapped source's file descriptor and the file offset of the current position; -1 otherwise.
     virtual int file_fd() const { return -1; }
     virtual std::uint64_t file_offset() const { return 0; }
+    /// Why the bytes ended early, for a truncation message ("" when the input just ended).
+    virtual std::string truncation_note() const { return {}; }
+    /// After the stream's end record: a compressed source reads its compressed data to their end and
+    /// throws StreamError when they were cut or are corrupt (the bytes it decompresses there are dropped).
+    virtual void finish() {}
     /// Bytes consumed since the stream's start.
     std::uint64_t position() const { return position_; }
 
@@ -28,8 +35,9 @@ class Source {
     std::uint64_t position_ = 0;
 };
 
-/// A mapping when `fd` is a regular file positioned at a 64-byte boundary (and `allow_mmap`), else a
-/// block reader whose buffer grows only as bytes arrive.
+/// A decompressing block reader when the first bytes are those of gzip, xz or zstd; else a mapping when
+/// `fd` is a regular file positioned at a 64-byte boundary (and `allow_mmap`), else a block reader whose
+/// buffer grows only as bytes arrive.
 std::unique_ptr<Source> open_source(int fd, bool allow_mmap, std::size_t block_size);
 
 } // namespace slamfuse::stream

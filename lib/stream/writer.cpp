@@ -60,6 +60,30 @@ void write_all(int fd, std::initializer_list<std::span<const std::byte>> parts) 
     }
 }
 
+/// Where the bytes go: the descriptor, or the compressor in front of it.
+struct Sink {
+    int fd;
+    Encoder* encoder = nullptr;
+};
+
+/// Runs a compressor call; the reader of our output going away is a BrokenPipe, as for plain output.
+template <class F> void compressing(F&& call) {
+    try {
+        call();
+    } catch (const std::system_error& e) {
+        if (e.code().value() == EPIPE) throw BrokenPipe();
+        throw;
+    }
+}
+
+void write_all(const Sink& sink, std::initializer_list<std::span<const std::byte>> parts) {
+    if (!sink.encoder) return write_all(sink.fd, parts);
+    compressing([&] {
+        for (auto p : parts)
+            if (!p.empty()) sink.encoder->write(p);
+    });
+}
+
 void send_file(int fd, int in_fd, std::uint64_t offset, std::uint64_t size) {
     auto off = static_cast<off_t>(offset);
     while (size > 0) {
@@ -81,11 +105,11 @@ struct Chunk {
     std::uint64_t offset = 0, size = 0, padding = 0;
 };
 
-void put(int fd, const Chunk& c) {
-    write_all(fd, {std::span<const std::byte>(c.bytes)});
+void put(const Sink& sink, const Chunk& c) {
+    write_all(sink, {std::span<const std::byte>(c.bytes)});
     if (c.file_fd < 0) return;
-    send_file(fd, c.file_fd, c.offset, c.size);
-    write_all(fd, {std::span<const std::byte>(kZeros, c.padding)});
+    send_file(sink.fd, c.file_fd, c.offset, c.size); // never with a compressor (Writer::forward)
+    write_all(sink, {std::span<const std::byte>(kZeros, c.padding)});
 }
 
 } // namespace
@@ -94,7 +118,7 @@ void put(int fd, const Chunk& c) {
 /// far the stage runs ahead of its output).
 struct Writer::Background {
     static constexpr std::size_t kDepth = 8;
-    int fd;
+    Sink sink;
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<Chunk> queue;
@@ -103,7 +127,7 @@ struct Writer::Background {
     std::exception_ptr error;
     std::thread thread;
 
-    explicit Background(int out) : fd(out), thread([this] { run(); }) {}
+    explicit Background(Sink out) : sink(out), thread([this] { run(); }) {}
     ~Background() {
         {
             std::lock_guard lock(mutex);
@@ -123,7 +147,7 @@ struct Writer::Background {
             lock.unlock();
             std::exception_ptr failed;
             try {
-                if (!error) put(fd, c);
+                if (!error) put(sink, c);
             } catch (...) {
                 failed = std::current_exception();
             }
@@ -192,7 +216,8 @@ RecordHeader make_header(RecordType type, const RecordMeta& meta, std::uint64_t 
 
 Writer::Writer(int fd, WriterOptions options) : fd_(fd), options_(options) {
     raise_pipe_size(fd);
-    if (options_.background) background_ = std::make_unique<Background>(fd);
+    if (options_.compression != Compression::None) encoder_ = open_encoder(options_.compression, fd);
+    if (options_.background) background_ = std::make_unique<Background>(Sink{fd, encoder_.get()});
     buffer_.reserve(options_.buffer_size);
     const FileHeader h = make_file_header();
     append(bytes_of(h));
@@ -204,6 +229,10 @@ Writer::~Writer() {
     } catch (...) {
     }
     background_.reset(); // writes what is queued, then ends its thread
+    try {
+        if (encoder_ && !finished_) encoder_->finish(); // what was written decompresses
+    } catch (...) {
+    }
 }
 
 void Writer::write(RecordType type, const RecordMeta& meta, const Payload& payload) {
@@ -219,7 +248,7 @@ void Writer::forward(const Record& record) {
     RecordHeader h = record.header;
     h.sequence = sequence_;
     h.header_crc = header_crc(h);
-    if (record.file_fd >= 0 && record.payload.size() >= kSendfileMin) {
+    if (record.file_fd >= 0 && record.payload.size() >= kSendfileMin && !encoder_) {
         // A large payload of a mapped file goes from the page cache to the output inside the kernel:
         // no copy through user space, and no page faults on the mapping.
         ++sequence_;
@@ -242,6 +271,7 @@ void Writer::finish() {
     if (finished_) return;
     write(RecordMeta{}, End{sequence_});
     flush();
+    if (encoder_) compressing([&] { encoder_->finish(); });
     finished_ = true;
 }
 
@@ -259,7 +289,7 @@ void Writer::emit(RecordHeader h, std::span<const std::byte> head, std::span<con
         return;
     }
     flush(); // the caller's memory is written now, after everything before it
-    write_all(fd_, {bytes_of(h), head, body, padding_for(payload)});
+    write_all(Sink{fd_, encoder_.get()}, {bytes_of(h), head, body, padding_for(payload)});
 }
 
 void Writer::append(std::span<const std::byte> bytes) {
@@ -269,7 +299,7 @@ void Writer::append(std::span<const std::byte> bytes) {
 void Writer::hand_over() {
     if (buffer_.empty()) return;
     if (!background_) {
-        write_all(fd_, {std::span<const std::byte>(buffer_)});
+        write_all(Sink{fd_, encoder_.get()}, {std::span<const std::byte>(buffer_)});
         buffer_.clear();
         return;
     }

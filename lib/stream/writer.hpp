@@ -1,4 +1,5 @@
 #pragma once
+#include "stream/compression.hpp"
 #include "stream/format.hpp"
 #include "stream/records.hpp"
 
@@ -21,6 +22,10 @@ struct WriterOptions {
     // the queue). A write error surfaces at a later call, finish() or flush(). The files of forwarded
     // records must stay open until then (or until the writer is destroyed, which writes the queue first).
     bool background = false;
+    // Compressed output (compression.hpp): every byte goes through the compressor (no sendfile), whose
+    // trailer goes out at finish() or, after a failure, when the writer is destroyed, so that the records
+    // written before the failure still decompress (and read as a truncated stream).
+    Compression compression = Compression::None;
 };
 
 /// Writes a stream to a file descriptor. The file header goes out at construction; finish() writes
@@ -64,6 +69,7 @@ class Writer {
 
     int fd_;
     WriterOptions options_;
+    std::unique_ptr<Encoder> encoder_;
     std::unique_ptr<Background> background_;
     std::vector<std::byte> buffer_;
     std::uint64_t sequence_ = 0;

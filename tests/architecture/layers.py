@@ -8,7 +8,7 @@ import sys
 # What each lib/ folder may include besides itself (docs/architecture.md, "Folders and what each may
 # include"); "slamfuse" is the generated version header.
 ALLOWED = {
-    "stream": set(),
+    "stream": {"modules"},
     "modules": set(),
     "errors": {"stream"},
     "geometry": {"stream", "errors"},

@@ -1,2 +1,8 @@
 slamfuse_add_tests(test_stream test_crc32c.cpp test_roundtrip.cpp test_faults.cpp test_layout.cpp test_stage.cpp
                    LIBS slam_stream)
+# Compressed streams: the writer and both reader paths against the system tools and reference_compressed.py.
+slamfuse_add_tests(test_stream_compression test_compression.cpp LIBS slam_stream)
+# ... and through the real tools (test_compressed_tools.sh).
+add_test(NAME stream:compressed-tools
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_compressed_tools.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(stream:compressed-tools PROPERTIES TIMEOUT 120)

@@ -6,8 +6,8 @@
 namespace slamfuse::convert_tool {
 
 int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader) {
-    cli::Output file(io.output, io.force);
-    stream::Writer writer(file.fd());
+    cli::Output file(io.output, io.force, io.compress);
+    stream::Writer writer(file.fd(), {.compression = file.compression()});
     datasets::ConvertContext context{writer, cli::provenance(invocation.argc, invocation.argv)};
     const datasets::ConvertReport report =
         reader(context); // a DatasetError exits 1 (a UsageError 2), with no end record

@@ -102,7 +102,8 @@ eval::Summary stream_mode(const Options& o, const eval::StreamEvalConfig& c, con
     std::unique_ptr<stream::StageOutput> output;
     if (!o.emit.empty()) {
         file.emplace(o.emit, io.force);
-        writer = std::make_unique<stream::Writer>(file->fd());
+        writer = std::make_unique<stream::Writer>(file->fd(),
+                                                  stream::WriterOptions{.compression = file->compression()});
         output = std::make_unique<stream::StageOutput>(*writer, cli::provenance(argc, argv));
     }
     try {

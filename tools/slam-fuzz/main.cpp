@@ -61,8 +61,8 @@ int fuzz_stream(const fuzz::Config& config, const cli::StreamOptions& io, bool e
         return kOk;
     }
 
-    cli::Output file(io.output, io.force);
-    stream::Writer writer(file.fd());
+    cli::Output file(io.output, io.force, io.compress);
+    stream::Writer writer(file.fd(), {.compression = file.compression()});
     stream::StageOutput out(writer, cli::provenance(argc, argv));
     while (const stream::Record* record = reader.next())
         fuzzer.process(*record, reader, out);

@@ -134,8 +134,8 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
 
     stream::Reader reader(cli::open_input(io.input, io.force));
     // The output drains on the writer's thread while the algorithm computes (docs/benchmarks.md).
-    cli::Output file(io.output, io.force);
-    stream::Writer writer(file.fd(), {.background = true});
+    cli::Output file(io.output, io.force, io.compress);
+    stream::Writer writer(file.fd(), {.background = true, .compression = file.compression()});
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
     file.commit(); // the stream is complete, also after a failure of the algorithm
