@@ -66,12 +66,16 @@ result = {"benchmark": "compress", "dataset": "tum fr3/teddy slice (docs: README
           "plain_bytes": plain_bytes, "cases": cases}
 with open(out, "w") as f:
     json.dump(result, f, indent=2)
+# The table of docs/benchmarks.md, "Compressed streams".
 print(f"teddy: PNG files {png_bytes / 1e6:.1f} MB, plain stream {plain_bytes / 1e6:.1f} MB "
-      f"(load {result['load_average']:.1f}, {REPEATS} pairs each)")
-print(f"{'format':6} {'MB':>7} {'size':>6} {'write x plain':>22} {'read x plain':>22} {'write MB/s':>10} {'read MB/s':>9}")
+      f"(load average {result['load_average']:.1f}, {REPEATS} pairs each)\n")
+print("| stream | MB | size / plain | write time / plain (range) | read time / plain (range) | write MB/s | read MB/s |")
+print("|---|---|---|---|---|---|---|")
+print(f"| plain | {plain_bytes / 1e6:.1f} | 1 | 1 | 1 | {plain_bytes / 1e6 / cases[0]['plain_write_s_median']:.1f} "
+      f"| {plain_bytes / 1e6 / cases[0]['plain_read_s_median']:.1f} |")
 for c in cases:
-    print(f"{c['format']:6} {c['bytes'] / 1e6:7.1f} {c['size_ratio']:6.3f} "
-          f"{c['write_ratio_median']:8.2f} ({c['write_ratio_min']:.2f}..{c['write_ratio_max']:.2f}) "
-          f"{c['read_ratio_median']:8.2f} ({c['read_ratio_min']:.2f}..{c['read_ratio_max']:.2f}) "
-          f"{c['write_mb_per_s']:10.1f} {c['read_mb_per_s']:9.1f}")
+    print(f"| {c['format']} | {c['bytes'] / 1e6:.1f} | {c['size_ratio']:.3f} "
+          f"| {c['write_ratio_median']:.2f} ({c['write_ratio_min']:.2f}..{c['write_ratio_max']:.2f}) "
+          f"| {c['read_ratio_median']:.2f} ({c['read_ratio_min']:.2f}..{c['read_ratio_max']:.2f}) "
+          f"| {c['write_mb_per_s']:.1f} | {c['read_mb_per_s']:.1f} |")
 PY
