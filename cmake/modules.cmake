@@ -6,7 +6,10 @@ function(slamfuse_add_module name)
   add_library(slamfuse-${name} MODULE ${ARGN})
   set_target_properties(slamfuse-${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${SLAMFUSE_MODULE_DIR}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(slamfuse-${name} PRIVATE -Wl,--no-undefined)
+  # Under the fuzzing build's sanitizers a module leaves their runtime's symbols to the program.
+  if(NOT SLAMFUSE_FUZZ)
+    target_link_options(slamfuse-${name} PRIVATE -Wl,--no-undefined)
+  endif()
 endfunction()
 # A program (or library) that loads module NAME at run time: build the module with it.
 function(slamfuse_uses_module target name)

@@ -54,7 +54,8 @@ class Writer {
     void forward(const Record& record);
 
     void finish();
-    /// Everything written so far is out (in the background mode too, once it returns).
+    /// Everything written so far is out (in the background mode too, once it returns); with compression:
+    /// handed to the compressor, which writes it as its blocks fill and at finish().
     void flush();
     std::uint64_t records() const { return sequence_; }
     std::uint64_t bytes() const { return bytes_; }
