@@ -7,8 +7,8 @@
 namespace slamfuse::convert_tool {
 
 int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader) {
-    cli::Output file(io.output, io.force);
-    stream::Writer writer(file.fd());
+    cli::Output file(io.output, io.force, io.compress);
+    stream::Writer writer(file.fd(), {.compression = file.compression()});
     cli::Progress progress(cli::progress_wanted(io.quiet, io.output == "-"));
     datasets::ConvertContext context{writer, cli::provenance(invocation.argc, invocation.argv),
                                      [&progress](std::uint64_t written, std::uint64_t total) {

@@ -138,8 +138,8 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     drive.on_record = [&progress](const stream::Record& r) { progress.record(r); };
     stream::Reader reader(in);
     // The output drains on the writer's thread while the algorithm computes (docs/benchmarks.md).
-    cli::Output file(io.output, io.force);
-    stream::Writer writer(file.fd(), {.background = true});
+    cli::Output file(io.output, io.force, io.compress);
+    stream::Writer writer(file.fd(), {.background = true, .compression = file.compression()});
     stream::StageOutput output(writer, cli::provenance(argc, argv));
     const run::DriveSummary summary = run::drive(reader, output, make, drive);
     file.commit(); // the stream is complete, also after a failure of the algorithm
