@@ -9,6 +9,11 @@
 # deterministic (seeded windows, the gt oracle, exact metrics) and a cell is recorded only from one whole
 # attempt, so the same bytes must come out.
 set -eu
+# Under AddressSanitizer (make sanitize) each tool's LeakSanitizer stops all its threads at exit from a
+# tracer task of its own, with the tool's command line: a kill that hits that task leaves the tool stopped
+# for good (state t), holding its cell's lock, so that the cell can never run again. Leaks are the other
+# tests' business; here the leak check is off.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 here=$(cd "$(dirname "$0")" && pwd) root=$(cd "$here/../.." && pwd) bin=${1:?bin dir}
 work=$(mktemp -d /tmp/sweep-kill.XXXXXX)
 pid=
