@@ -1,5 +1,6 @@
 #include "diagnose/run_numbers.hpp"
 
+#include "eval/stats.hpp"
 #include "geometry/se3.hpp"
 
 #include <cmath>
@@ -8,16 +9,13 @@ namespace slamfuse::diagnose {
 
 namespace {
 
-/// sqrt(sum v^2 / n) over the finite values; n = how many.
+/// eval::statistics' RMSE over the finite values of `value`; n = how many.
 double rmse(const std::vector<FrameData>& frames, double FrameData::*value, std::size_t& n) {
-    double sum = 0;
-    n = 0;
+    std::vector<double> finite;
     for (const FrameData& f : frames)
-        if (std::isfinite(f.*value)) {
-            sum += f.*value * f.*value;
-            ++n;
-        }
-    return n ? std::sqrt(sum / static_cast<double>(n)) : kNaN;
+        if (std::isfinite(f.*value)) finite.push_back(f.*value);
+    n = finite.size();
+    return n ? eval::statistics(finite).rmse : kNaN;
 }
 
 geometry::Pose3 pose_of(const std::array<double, 3>& t, const std::array<double, 4>& q) {

@@ -193,4 +193,13 @@ Trajectory ground_truth_of_frames(const Trajectory& gt, const std::vector<std::u
     return out;
 }
 
+std::vector<double> pair_times(const Matched& m) {
+    std::vector<double> t(m.size());
+    const bool stamped = m.stamp_ns.size() == m.size();
+    for (std::size_t i = 0; i < m.size(); ++i)
+        t[i] =
+            stamped ? static_cast<double>(m.stamp_ns[i] - m.stamp_ns.front()) * 1e-9 : static_cast<double>(i);
+    return t;
+}
+
 } // namespace slamfuse::eval

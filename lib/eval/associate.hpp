@@ -35,6 +35,9 @@ struct Matched {
     std::size_t size() const { return est.size(); }
 };
 
+/// Each pair's time in seconds since the first pair (its index when the pairs have no stamps).
+std::vector<double> pair_times(const Matched& m);
+
 /// Throws std::runtime_error when a trajectory has no stamps but the other has (or lengths differ for
 /// Index). Chooses Index automatically when neither has stamps. `est_offset_ns` is added to every
 /// estimate stamp before pairing by time (evo's --t_offset: t_est + offset ~ t_gt); the pairs keep the

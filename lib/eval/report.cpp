@@ -126,20 +126,15 @@ void stats_row(std::ostringstream& o, const std::string& name, const Statistics&
 /// The per-pair series: APE at each pair's time, RPE at the time of each RPE pair's second pose (seconds
 /// since the first pair; the pair index without stamps).
 ordered_json errors_json(const TrajectoryResult& r) {
-    const Matched& m = r.matched;
-    const bool stamped = m.stamp_ns.size() == m.size();
-    const auto time = [&](std::size_t i) {
-        return stamped ? static_cast<double>(m.stamp_ns[i] - m.stamp_ns.front()) * 1e-9
-                       : static_cast<double>(i);
-    };
+    const std::vector<double> time = pair_times(r.matched);
     ordered_json t = ordered_json::array(), ape = ordered_json::array(), rpe_t = ordered_json::array(),
                  rpe = ordered_json::array();
-    for (std::size_t i = 0; i < m.size() && i < r.ape.trans.size(); ++i) {
-        t.push_back(time(i));
+    for (std::size_t i = 0; i < time.size() && i < r.ape.trans.size(); ++i) {
+        t.push_back(time[i]);
         ape.push_back(number(r.ape.trans[i]));
     }
     for (std::size_t k = 0; k < r.rpe_pairs.size() && k < r.rpe.trans.size(); ++k) {
-        rpe_t.push_back(time(r.rpe_pairs[k].second));
+        rpe_t.push_back(time[r.rpe_pairs[k].second]);
         rpe.push_back(number(r.rpe.trans[k]));
     }
     return {{"time_s", t}, {"ape_trans_m", ape}, {"rpe_time_s", rpe_t}, {"rpe_trans_m", rpe}};

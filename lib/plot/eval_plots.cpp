@@ -26,15 +26,6 @@ std::vector<std::array<double, 3>> positions(const std::vector<geometry::Pose3>&
     return out;
 }
 
-/// Seconds since the first pair, or the pair's index when there are no stamps.
-std::vector<double> times(const eval::Matched& m) {
-    std::vector<double> t(m.size());
-    for (std::size_t i = 0; i < m.size(); ++i)
-        t[i] = m.stamp_ns.size() == m.size() ? static_cast<double>(m.stamp_ns[i] - m.stamp_ns.front()) * 1e-9
-                                             : static_cast<double>(i);
-    return t;
-}
-
 void write_file(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
@@ -68,7 +59,7 @@ std::vector<EvalPlot> write_eval_plots(const std::string& dir, const eval::Traje
     if (ec) throw std::runtime_error(data_dir + ": " + ec.message());
     const eval::Matched& m = r.matched;
     const auto gt = positions(m.gt), est = positions(m.est);
-    const std::vector<double> t = times(m);
+    const std::vector<double> t = eval::pair_times(m);
     const bool stamped = m.stamp_ns.size() == m.size();
     const std::string head = config.title.empty() ? "" : config.title + ": ";
 
