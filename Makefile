@@ -72,6 +72,27 @@ test-docker: deps-docker build
 	$(STEP) "real-container tests (scripts/docker/test.sh)"
 	scripts/docker/test.sh $(BUILD)
 
+# Third-party systems in their own images (images/NAME/, docs/upstream.md): `make images` builds them all,
+# `make image-NAME` one, as slamfuse/NAME:COMMIT7 and :latest. The daemon: $$DOCKER_HOST, else the system's,
+# else a private one whose state persists under $(BUILD)/docker (`make docker-host` prints it, `make
+# docker-stop` stops it). test-upstream runs the CI systems through slam-run --image; test-upstream-all all.
+UPSTREAM_IMAGES := $(patsubst images/%/Dockerfile,%,$(wildcard images/*/Dockerfile))
+UPSTREAM_CI     := kiss-icp floam
+.PHONY: images docker-host docker-stop test-upstream test-upstream-all $(addprefix image-,$(UPSTREAM_IMAGES))
+images: $(addprefix image-,$(UPSTREAM_IMAGES))
+$(addprefix image-,$(UPSTREAM_IMAGES)): image-%: deps-docker
+	$(STEP) "image slamfuse/$*"
+	scripts/docker/build-upstream.sh $*
+docker-host:
+	@scripts/docker/host.sh $(BUILD)/docker
+docker-stop:
+	scripts/docker/dockerd-stop.sh $(BUILD)/docker
+test-upstream: build $(addprefix image-,$(UPSTREAM_CI))
+	$(STEP) "upstream systems in their images: $(UPSTREAM_CI)"
+	scripts/docker/test-upstream.sh $(BUILD) $(UPSTREAM_CI)
+test-upstream-all: build images
+	scripts/docker/test-upstream.sh $(BUILD) $(UPSTREAM_IMAGES)
+
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer (optimised, -O2 -g:
 # at -O0 the LiDAR tests alone take over ten minutes; warnings are the plain build's job, since GCC warns
 # spuriously under sanitizers).

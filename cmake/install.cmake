@@ -10,6 +10,7 @@ foreach(target ${SLAMFUSE_PACKAGE_TARGETS})
   string(REPLACE "slam_" "" export_name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
   target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slamfuse>)
+  target_compile_features(${target} INTERFACE cxx_std_20) # the headers use std::span, concepts
 endforeach()
 install(TARGETS ${SLAMFUSE_PACKAGE_TARGETS} EXPORT slamfuseTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

@@ -40,6 +40,9 @@ struct FinalPose {
 class Algorithm {
   public:
     virtual ~Algorithm() = default;
+    /// Before init(): the input stream's description (dataset, sequence, its extra keys such as KITTI's
+    /// `layout`), for an algorithm that treats a dataset as its authors' own loader does. Most ignore it.
+    virtual void set_source(const stream::StreamInfo& /*source*/) {}
     /// `sensors`: every described sensor of a declared kind, by id. Throw to refuse them.
     virtual void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) = 0;
     /// One data record. Its payload is valid only during the call (copy what must be kept).

@@ -215,6 +215,9 @@ std::string to_json(const Summary& s) {
                          {"max", number(s.timing->max_ms)}}},
                        {"fps", number(s.timing->fps)},
                        {"total_s", number(s.timing->total_s)}};
+    if (s.timing && std::isfinite(s.timing->transport_median_ms))
+        j["timing"]["transport_ms"] = {{"median", number(s.timing->transport_median_ms)},
+                                       {"p95", number(s.timing->transport_p95_ms)}};
     if (s.peak_rss_mb) j["memory"] = {{"peak_rss_mb", number(*s.peak_rss_mb)}};
     for (const auto& [key, metrics] : {std::pair{"input_metrics", &s.input_metrics},
                                        std::pair{"perturbed_input_metrics", &s.perturbed_input_metrics}}) {

@@ -1,6 +1,7 @@
 #include "eval/stream_eval.hpp"
 
 #include "eval/input_metrics.hpp"
+#include "eval/stats.hpp"
 #include "geometry/trajectory_io.hpp"
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
@@ -26,7 +27,7 @@ struct Collected {
     std::vector<std::uint64_t> gt_frames, est_frames, est_final_frames;
     std::map<std::uint64_t, FrameData> frames;
     std::map<std::string, std::vector<double>> input_values;
-    std::vector<double> compute_ms;
+    std::vector<double> compute_ms, transport_ms;
     std::int64_t peak_rss = -1;
     std::vector<EventSeen> events;
     int gt_sensor = -1;
@@ -86,6 +87,7 @@ void collect(Collected& c, const stream::Reader& reader, const stream::Record& r
         const auto t = stream::decode<stream::Timing>(r);
         const double ms = static_cast<double>(t.wall_ns) / 1e6;
         c.compute_ms.push_back(ms);
+        c.transport_ms.push_back(static_cast<double>(t.transport_ns) / 1e6);
         c.frames[frame].compute_ms = ms;
         c.peak_rss = std::max(c.peak_rss, t.peak_rss_bytes);
         break;
@@ -220,6 +222,11 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
         row.compute_ms = it->second.compute_ms;
     }
     if (!c.compute_ms.empty()) summary.timing = timing_summary(c.compute_ms);
+    if (summary.timing &&
+        std::any_of(c.transport_ms.begin(), c.transport_ms.end(), [](double ms) { return ms > 0; })) {
+        summary.timing->transport_median_ms = percentile(c.transport_ms, 50);
+        summary.timing->transport_p95_ms = percentile(c.transport_ms, 95);
+    }
     if (c.peak_rss >= 0) summary.peak_rss_mb = static_cast<double>(c.peak_rss) / (1024.0 * 1024.0);
     for (const auto& [name, values] : c.input_values)
         summary.input_metrics[name] = statistics(values);

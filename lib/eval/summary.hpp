@@ -29,6 +29,8 @@ struct TimingSummary {
     double mean_ms = kNaN, median_ms = kNaN, p95_ms = kNaN, max_ms = kNaN;
     double fps = kNaN;     // frames / total_s
     double total_s = kNaN; // sum of per-frame compute times
+    // Moving each frame to an external adapter and its answer back (NaN in process): median and p95, ms.
+    double transport_median_ms = kNaN, transport_p95_ms = kNaN;
 };
 
 struct FailureCriteria {

@@ -93,7 +93,7 @@ int serve(int in_fd, int out_fd, const std::string& algorithm) {
         const algorithm::ParamValues params =
             algorithm::resolve_params(info->params, request.params, info->name);
         try {
-            runner = make_local_runner(*info, params);
+            runner = make_local_runner(*info, params, request.source);
         } catch (const AlgorithmFailure& e) {
             setup_error = e.what();
         }

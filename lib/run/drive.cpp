@@ -32,7 +32,7 @@ class Driver {
            const DriveConfig& config)
         : input_(input), output_(output), make_(make), config_(config) {
         try {
-            runner_ = make();
+            runner_ = make(input_.info());
             algorithm_ = runner_->name();
         } catch (const std::exception& e) {
             start_failure_ =
@@ -122,7 +122,7 @@ class Driver {
     void restart(const stream::RecordMeta& meta) {
         restart_pending_ = false;
         try {
-            runner_ = make_();
+            runner_ = make_(input_.info());
             begun_ = false;
             ++summary_.restarts;
             output_.writer().write(meta,

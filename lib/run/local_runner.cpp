@@ -10,9 +10,12 @@ namespace {
 
 class LocalRunner final : public Runner {
   public:
-    LocalRunner(const algorithm::AlgorithmInfo& info, const algorithm::ParamValues& params) : info_(info) {
+    LocalRunner(const algorithm::AlgorithmInfo& info, const algorithm::ParamValues& params,
+                const stream::StreamInfo& source)
+        : info_(info) {
         try { // its set-up: loading a model, a vocabulary; a configuration it refuses stays a UsageError
             algorithm_ = info.make(params);
+            algorithm_->set_source(source);
         } catch (const UsageError&) {
             throw;
         } catch (const std::exception& e) {
@@ -67,8 +70,9 @@ class LocalRunner final : public Runner {
 } // namespace
 
 std::unique_ptr<Runner> make_local_runner(const algorithm::AlgorithmInfo& info,
-                                          const algorithm::ParamValues& params) {
-    return std::make_unique<LocalRunner>(info, params);
+                                          const algorithm::ParamValues& params,
+                                          const stream::StreamInfo& source) {
+    return std::make_unique<LocalRunner>(info, params, source);
 }
 
 } // namespace slamfuse::run

@@ -130,14 +130,20 @@ int ChildProcess::wait() {
     return status_;
 }
 
-std::string ChildProcess::describe_exit() {
+std::string ChildProcess::describe_exit(bool relayed) {
+    const auto killed_by = [](int signal) {
+        const char* abbrev = sigabbrev_np(signal);
+        return "killed by signal " + std::to_string(signal) + " (SIG" + (abbrev ? abbrev : "?") + ")";
+    };
     const int status = wait();
-    if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
-    if (WIFSIGNALED(status)) {
-        const char* abbrev = sigabbrev_np(WTERMSIG(status));
-        return "killed by signal " + std::to_string(WTERMSIG(status)) + " (SIG" + (abbrev ? abbrev : "?") +
-               ")";
+    if (WIFEXITED(status)) {
+        const int code = WEXITSTATUS(status);
+        if (relayed && code > 128 && code < 128 + NSIG)
+            return killed_by(code - 128) + " inside the container (docker exec's status " +
+                   std::to_string(code) + ")";
+        return "exited with status " + std::to_string(code);
     }
+    if (WIFSIGNALED(status)) return killed_by(WTERMSIG(status));
     return "ended with wait status " + std::to_string(status);
 }
 

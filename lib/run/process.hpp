@@ -39,8 +39,9 @@ class ChildProcess {
     void kill();
     /// Waits for the exit and returns the raw wait status (once; later calls return the same).
     int wait();
-    /// "exited with status 3", "killed by signal 11 (SEGV)".
-    std::string describe_exit();
+    /// "exited with status 3", "killed by signal 11 (SIGSEGV)". `relayed`: the child is a `docker exec`
+    /// client, which exits with 128 + N when the process inside is killed by signal N: said as such.
+    std::string describe_exit(bool relayed = false);
     /// Whether it has ended (without waiting; it may not be reaped yet).
     bool exited() const { return exited_; }
     /// Its last stderr lines joined by " | ", once its stderr has ended or `grace` has passed ("" unless

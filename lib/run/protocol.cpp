@@ -69,6 +69,12 @@ stream::StreamInfo encode_request(const Request& request) {
         info.extra[kFifoDownKey] = request.fifo_down;
         info.extra[kFifoUpKey] = request.fifo_up;
     }
+    const std::string source = kSourcePrefix;
+    info.extra[source + "dataset"] = request.source.dataset;
+    info.extra[source + "sequence"] = request.source.sequence;
+    info.extra[source + "path"] = request.source.source;
+    for (const auto& [key, value] : request.source.extra)
+        info.extra[source + "extra." + key] = value;
     return info;
 }
 
@@ -112,6 +118,17 @@ Request decode_request(const stream::StreamInfo& info) {
     if (down != info.extra.end()) {
         request.fifo_down = down->second;
         request.fifo_up = up->second;
+    }
+    const std::string source = kSourcePrefix, extra = source + "extra.";
+    for (const auto& [key, value] : info.extra) {
+        if (key.starts_with(extra))
+            request.source.extra[key.substr(extra.size())] = value;
+        else if (key == source + "dataset")
+            request.source.dataset = value;
+        else if (key == source + "sequence")
+            request.source.sequence = value;
+        else if (key == source + "path")
+            request.source.source = value;
     }
     return request;
 }

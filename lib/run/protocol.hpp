@@ -15,6 +15,8 @@ inline constexpr const char* kRoleKey = "slamfuse.role";                 // "dri
 inline constexpr const char* kAlgorithmKey = "slamfuse.algorithm";
 inline constexpr const char* kConsumesKey = "slamfuse.consumes"; // "camera,depth"
 inline constexpr const char* kParamPrefix = "param.";
+// request: the input stream's description: source.dataset, source.sequence, source.path, source.extra.KEY
+inline constexpr const char* kSourcePrefix = "source.";
 inline constexpr const char* kShmPathKey = "slamfuse.shm.path";   // request: the file, as the adapter sees it
 inline constexpr const char* kShmTokenKey = "slamfuse.shm.token"; // request: its token, 16 hex digits
 inline constexpr const char* kShmKey = "slamfuse.shm";            // hello: "mapped" or "refused"
@@ -35,6 +37,7 @@ struct Request {
     // Named pipes in the shared folder (as the adapter sees them) for the rest of the session, beside the
     // shared memory: a `docker exec` session then carries no record, only the adapter's lifetime.
     std::string fifo_down{}, fifo_up{};
+    stream::StreamInfo source{}; // the input stream's description (its dataset, sequence and extra keys)
 };
 /// adapter -> slam-run: the algorithm it serves and the sensor kinds it wants.
 struct Hello {

@@ -152,7 +152,7 @@ class RemoteRunner final : public Runner {
         }
         disarm();
         const bool complete = inbox_.complete;
-        const std::string exit = child_.describe_exit();
+        const std::string exit = child_.describe_exit(options_.in_container);
         if (!complete || exit != "exited with status 0") fail("at the end of the run");
         return poses;
     }
@@ -160,7 +160,8 @@ class RemoteRunner final : public Runner {
     /// Sends the request and checks the answer (outside the constructor, so a refusal still runs the
     /// destructor that stops the threads).
     void handshake() {
-        request_ = Request{.algorithm = options_.algorithm, .params = options_.params};
+        request_ =
+            Request{.algorithm = options_.algorithm, .params = options_.params, .source = options_.source};
         Request& request = request_;
         offer_shm(request);
         arm(options_.start_timeout_s);
@@ -225,8 +226,8 @@ class RemoteRunner final : public Runner {
             why += " did not answer within " + seconds(options_.start_timeout_s) +
                    " s (--start-timeout); killed";
         } else {
-            why += " " + child_.describe_exit() + " " + (phase == "its handshake" ? "before" : "during") +
-                   " " + phase;
+            why += " " + child_.describe_exit(options_.in_container) + " " +
+                   (phase == "its handshake" ? "before" : "during") + " " + phase;
             if (!inbox_.error.empty()) why += " (its output: " + inbox_.error + ")";
         }
         return why + stderr_clause(child_.stderr_tail());
@@ -310,8 +311,9 @@ class RemoteRunner final : public Runner {
         if (confirmation &&
             confirmation->header.type == static_cast<std::uint32_t>(stream::RecordType::StreamInfo))
             return;
-        const std::string why = gone() ? "it " + child_.describe_exit() + stderr_clause(child_.stderr_tail())
-                                       : "no answer in " + seconds(options_.start_timeout_s) + " s";
+        const std::string why =
+            gone() ? "it " + child_.describe_exit(options_.in_container) + stderr_clause(child_.stderr_tail())
+                   : "no answer in " + seconds(options_.start_timeout_s) + " s";
         throw Failure("adapter " + options_.label + " did not confirm the FIFO channel: " + why,
                       kCannotStart);
     }
@@ -365,7 +367,7 @@ class RemoteRunner final : public Runner {
             kind = stream::EventKind::Timeout;
             why = "no answer within " + std::to_string(options_.frame_timeout_s) + " s; adapter killed";
         } else {
-            why = "adapter " + child_.describe_exit();
+            why = "adapter " + child_.describe_exit(options_.in_container);
             if (!last_error_.empty())
                 why += ": " + last_error_;
             else if (!inbox_.error.empty())

@@ -33,6 +33,8 @@ struct RemoteOptions {
     double frame_timeout_s = 0;                // 0: wait forever
     double start_timeout_s = 60;               // the handshake and the algorithm's set-up; 0: forever
     std::string label;                         // how messages name the adapter
+    stream::StreamInfo source;                 // the input stream's description, told to the adapter
+    bool in_container = false;                 // `command` is `docker exec`: its status 128 + N is signal N
     ShmOptions shm;
 };
 

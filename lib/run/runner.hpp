@@ -41,12 +41,14 @@ class Runner {
     virtual std::vector<algorithm::FinalPose> finish() = 0;
 };
 
-/// Makes a fresh instance (again after a failure, with --restart-on-failure).
-using RunnerFactory = std::function<std::unique_ptr<Runner>()>;
+/// Makes a fresh instance (again after a failure, with --restart-on-failure) for an input stream described
+/// by `source` (its stream info record).
+using RunnerFactory = std::function<std::unique_ptr<Runner>(const stream::StreamInfo& source)>;
 
 /// A built-in algorithm in this process; failures are exceptions thrown by the algorithm (AlgorithmFailure,
 /// also when making it throws).
 std::unique_ptr<Runner> make_local_runner(const algorithm::AlgorithmInfo& info,
-                                          const algorithm::ParamValues& params);
+                                          const algorithm::ParamValues& params,
+                                          const stream::StreamInfo& source = {});
 
 } // namespace slamfuse::run

@@ -33,6 +33,22 @@ TEST_CASE("process: exit status and signals are described") {
     CHECK_THROWS_AS(run::ChildProcess({"/nonexistent/program"}), std::system_error);
 }
 
+TEST_CASE("process: a docker exec client's status 128 + N is read as signal N inside the container") {
+    {
+        run::ChildProcess p({"sh", "-c", "exit 139"}); // what `docker exec` exits with after a SIGSEGV inside
+        CHECK(p.describe_exit(true) ==
+              "killed by signal 11 (SIGSEGV) inside the container (docker exec's status 139)");
+    }
+    {
+        run::ChildProcess p({"sh", "-c", "exit 139"}); // a local program's own status stays its own
+        CHECK(p.describe_exit() == "exited with status 139");
+    }
+    {
+        run::ChildProcess p({"sh", "-c", "exit 126"}); // docker exec: the program could not be executed
+        CHECK(p.describe_exit(true) == "exited with status 126");
+    }
+}
+
 TEST_CASE("process: a child's stdin and stdout are pipes") {
     run::ChildProcess p({"tr", "a-z", "A-Z"});
     REQUIRE(::write(p.stdin_fd(), "abc", 3) == 3);

@@ -15,6 +15,20 @@ TEST_CASE("protocol: a request carries the algorithm and its parameters") {
     CHECK(back.params == std::map<std::string, std::string>{{"final", "true"}, {"x", "1"}});
 }
 
+TEST_CASE("protocol: a request tells the adapter which stream it is fed (dataset, sequence, extra keys)") {
+    run::Request request{.algorithm = "kiss-icp"};
+    request.source = {.dataset = "kitti",
+                      .sequence = "2011_09_26_drive_0005_sync",
+                      .source = "/data/kitti",
+                      .extra = {{"layout", "raw"}, {"source.tricky", "x"}}};
+    const stream::StreamInfo info = run::encode_request(request);
+    CHECK(info.extra.at("source.dataset") == "kitti");
+    CHECK(info.extra.at("source.extra.layout") == "raw");
+    const run::Request back = run::decode_request(info);
+    CHECK(back.source == request.source);
+    CHECK(back.params.empty()); // no source key is read as a parameter
+}
+
 TEST_CASE("protocol: a hello carries the algorithm and the kinds it consumes") {
     const run::Hello hello{.algorithm = "null",
                            .consumes = {stream::SensorKind::Camera, stream::SensorKind::Lidar}};

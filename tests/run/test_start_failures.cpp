@@ -198,7 +198,8 @@ InProcess drive_in_process(const run::RunnerFactory& make) {
 } // namespace
 
 TEST_CASE("start failures: in process, a built-in whose set-up throws, or whose init throws") {
-    InProcess r = drive_in_process([] { return run::make_local_runner(broken("make"), {}); });
+    InProcess r = drive_in_process(
+        [](const stream::StreamInfo&) { return run::make_local_runner(broken("make"), {}); });
     CHECK(r.summary.start_failure == "did not start: broken: cannot open its vocabulary");
     CHECK(r.summary.start_code == kAlgorithmFailed);
     CHECK(r.summary.frames == 0);
@@ -210,7 +211,8 @@ TEST_CASE("start failures: in process, a built-in whose set-up throws, or whose 
           stream::Event{stream::EventKind::Error, "did not start: broken: cannot open its vocabulary"});
 
     // init() runs with the first frame: that is a failure at frame 0, after which the run goes on.
-    r = drive_in_process([] { return run::make_local_runner(broken("init"), {}); });
+    r = drive_in_process(
+        [](const stream::StreamInfo&) { return run::make_local_runner(broken("init"), {}); });
     CHECK(r.summary.start_failure.empty());
     CHECK(r.summary.failures == 1);
     CHECK(r.summary.first_failure == "frame 0: broken: no camera calibration");
@@ -221,7 +223,7 @@ TEST_CASE("start failures: in process, a built-in whose set-up throws, or whose 
     CHECK(events[0]->header.frame_id == 0);
 
     // A factory that cannot start its runner at all (docker not reachable, say): its own exit code.
-    r = drive_in_process([]() -> std::unique_ptr<run::Runner> {
+    r = drive_in_process([](const stream::StreamInfo&) -> std::unique_ptr<run::Runner> {
         throw Failure("the docker daemon is not running", kCannotStart);
     });
     CHECK(r.summary.start_failure == "did not start: the docker daemon is not running");

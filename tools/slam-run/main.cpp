@@ -90,7 +90,9 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
     if (!external) {
         const algorithm::AlgorithmInfo& info = algorithm::require_algorithm(o.algorithm);
         const algorithm::ParamValues params = algorithm::resolve_params(info.params, given, info.name);
-        make = [&info, params] { return run::make_local_runner(info, params); };
+        make = [&info, params](const stream::StreamInfo& source) {
+            return run::make_local_runner(info, params, source);
+        };
     } else {
         run::RemoteOptions remote;
         try {
@@ -122,14 +124,22 @@ int run_tool(int argc, char** argv, const Options& o, const cli::StreamOptions& 
                 run::check_container(o.container);
                 remote.command = run::exec_command(o.container, remote.command);
                 remote.label += " in container '" + o.container + "'";
+                remote.in_container = true;
             } else if (!o.image.empty()) {
                 container.emplace(o.image, mounts, shm_folder ? shm_folder->path() : std::string());
                 remote.command = run::exec_command(container->name(), remote.command);
                 remote.label += " in a container of image '" + o.image + "'";
+                remote.in_container = true;
             }
-            make = [remote] { return run::make_remote_runner(remote); };
+            make = [remote](const stream::StreamInfo& source) {
+                run::RemoteOptions options = remote;
+                options.source = source;
+                return run::make_remote_runner(options);
+            };
         } catch (const Failure& e) { // docker or the container cannot be used: the run did not start
-            make = [failure = e]() -> std::unique_ptr<run::Runner> { throw failure; };
+            make = [failure = e](const stream::StreamInfo&) -> std::unique_ptr<run::Runner> {
+                throw failure;
+            };
         }
     }
 

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# The seed LiDAR systems themselves (in their images, through slam-run --image) beside their built-in
+# counterparts, in one run on this machine: kiss vs KISS-ICP, loam vs F-LOAM.
+# 1. The 40-frame KITTI raw slice, REPEATS times (default 3): ATE after SE(3) and unaligned (nearest
+#    association within 30 ms: the Velodyne stamps trail the OXTS ones by ~18 ms), per-frame compute
+#    (median, p95: slam-run's timing records, the algorithm's own processing alone), peak memory (of the
+#    adapter in its container, of slam-run for built-ins), and for images the transport per frame (the
+#    frame to the container and the answer back, through shared memory).
+# 2. Synthetic 1 km corridors (1000 frames at 10 m/s, 64 and 16 beams), once: ATE after SE(3) and the
+#    KITTI segment errors.
+# Speed is a ratio in the same run: built-in median compute / upstream median compute (below 1: the
+# built-in is faster). Both run on the same 2 cores (the container is not pinned; neither is slam-run).
+# Usage: scripts/bench-upstream.sh BUILD_DIR -> bench/results/upstream.json and tables on stdout.
+# Needs the images (make image-kiss-icp image-floam). SYNTH_FRAMES shortens the corridors for a quick check.
+. "$(dirname "$0")/bench-common.sh"
+DOCKER_HOST=$("$root/scripts/docker/host.sh" "$build/docker")
+export DOCKER_HOST
+repeats=${REPEATS:-3}
+frames=${SYNTH_FRAMES:-1000}
+pairs=("kiss kiss-icp" "loam floam")
+"$bin/slam-convert" kitti --no-images "$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync" -o "$tmp/kitti.slf"
+"$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames "$frames" --beams 64 \
+  --fov-up 2 --fov-down -24.8 --quiet -o "$tmp/hdl64.slf"
+"$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames "$frames" --beams 16 \
+  --quiet -o "$tmp/vlp16.slf"
+run() { # run ALGORITHM INPUT OUTPUT: a built-in, or an image of that name
+  local image=()
+  docker image inspect "slamfuse/$1" > /dev/null 2>&1 && image=(--image "slamfuse/$1")
+  "$bin/slam-run" "$1" "${image[@]}" --quiet < "$2" > "$3"
+}
+for pair in "${pairs[@]}"; do
+  for algorithm in $pair; do
+    for r in $(seq 1 "$repeats"); do
+      echo "bench-upstream: $algorithm on KITTI, repeat $r of $repeats" >&2
+      run "$algorithm" "$tmp/kitti.slf" "$tmp/kitti.$algorithm.$r.slf"
+      for align in se3 none; do
+        "$bin/slam-eval" --json --associate nearest --max-dt 0.03 --align "$align" -i "$tmp/kitti.$algorithm.$r.slf" \
+          > "$tmp/kitti.$algorithm.$r.$align.json"
+      done
+    done
+    for seq in hdl64 vlp16; do
+      echo "bench-upstream: $algorithm on the $seq corridor ($frames frames)" >&2
+      run "$algorithm" "$tmp/$seq.slf" "$tmp/$seq.$algorithm.slf"
+      "$bin/slam-eval" --json --kitti --align se3 -i "$tmp/$seq.$algorithm.slf" > "$tmp/$seq.$algorithm.json" || true
+    done
+  done
+done
+
+mkdir -p "$root/bench/results"
+python3 - "$tmp" "$root/bench/results/upstream.json" "$repeats" "$frames" "${pairs[@]}" <<'PY'
+import json, os, statistics, sys
+tmp, out, repeats, frames, pairs = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
+def load(name):
+    try:
+        return json.load(open(os.path.join(tmp, name)))
+    except (OSError, ValueError):
+        return {}
+def get(j, *path):
+    for p in path:
+        if not isinstance(j, dict) or p not in j:
+            return None
+        j = j[p]
+    return j
+def spread(values):
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    return {"median": statistics.median(values), "min": min(values), "max": max(values), "n": len(values)}
+kitti, synthetic = {}, {}
+for pair in pairs:
+    for a in pair.split():
+        runs = [(load(f"kitti.{a}.{r}.se3.json"), load(f"kitti.{a}.{r}.none.json")) for r in range(1, repeats + 1)]
+        kitti[a] = {
+            "frames": get(runs[0][0], "pairs"),
+            "ate_se3_m": spread([get(s, "ape", "trans", "rmse") for s, _ in runs]),
+            "ate_unaligned_m": spread([get(n, "ape", "trans", "rmse") for _, n in runs]),
+            "compute_ms_median": spread([get(s, "timing", "compute_ms", "median") for s, _ in runs]),
+            "compute_ms_p95": spread([get(s, "timing", "compute_ms", "p95") for s, _ in runs]),
+            "peak_rss_mb": spread([get(s, "memory", "peak_rss_mb") for s, _ in runs]),
+            "transport_ms_median": spread([get(s, "timing", "transport_ms", "median") for s, _ in runs]),
+        }
+        for seq in ["hdl64", "vlp16"]:
+            j = load(f"{seq}.{a}.json")
+            synthetic.setdefault(seq, {})[a] = {
+                "frames": get(j, "pairs"), "ate_se3_m": get(j, "ape", "trans", "rmse"),
+                "t_err_pct": get(j, "kitti", "t_err_pct"), "r_err_deg_per_100m": get(j, "kitti", "r_err_deg_per_100m"),
+                "compute_ms_median": get(j, "timing", "compute_ms", "median"),
+                "compute_ms_p95": get(j, "timing", "compute_ms", "p95")}
+ratios = {}
+for pair in pairs:
+    builtin, upstream = pair.split()
+    b, u = kitti[builtin]["compute_ms_median"], kitti[upstream]["compute_ms_median"]
+    ratios[f"{builtin}/{upstream}"] = b["median"] / u["median"] if b and u and u["median"] else None
+result = {"kitti": {"dataset": "kitti raw 2011_09_26_drive_0013_sync, 40 frames", "repeats": repeats, "runs": kitti},
+          "synthetic": {"sequence": f"slam-convert synthetic --trajectory corridor --speed 10 --frames {frames}",
+                        "runs": synthetic},
+          "compute_ratio_builtin_over_upstream": ratios, "nproc": os.cpu_count()}
+json.dump(result, open(out, "w"), indent=2)
+def f(x, fmt="{:.3f}"):
+    return fmt.format(x) if x is not None else "-"
+def sp(s, fmt="{:.3f}"):
+    return f"{fmt.format(s['median'])} ({fmt.format(s['min'])}-{fmt.format(s['max'])})" if s else "-"
+print(f"KITTI raw slice, {repeats} repeats: median (min-max)")
+print(f"{'algorithm':<10} {'ATE se3 m':>22} {'ATE raw m':>22} {'compute ms':>22} {'p95 ms':>22} {'RSS MiB':>10} {'transport ms':>13}")
+for a, r in kitti.items():
+    print(f"{a:<10} {sp(r['ate_se3_m']):>22} {sp(r['ate_unaligned_m']):>22} {sp(r['compute_ms_median'], '{:.1f}'):>22}"
+          f" {sp(r['compute_ms_p95'], '{:.1f}'):>22} {f(get(r, 'peak_rss_mb', 'median'), '{:.0f}'):>10}"
+          f" {f(get(r, 'transport_ms_median', 'median'), '{:.2f}'):>13}")
+for k, v in ratios.items():
+    print(f"compute ratio {k}: {f(v, '{:.2f}')}")
+print()
+print(f"synthetic corridor ({frames} frames)")
+print(f"{'sequence':<16} {'ATE se3 m':>10} {'t_err %':>8} {'r deg/100m':>10} {'compute ms':>10}")
+for seq, algs in synthetic.items():
+    for a, r in algs.items():
+        print(f"{seq + ' ' + a:<16} {f(r['ate_se3_m']):>10} {f(r['t_err_pct']):>8} {f(r['r_err_deg_per_100m']):>10}"
+              f" {f(r['compute_ms_median'], '{:.1f}'):>10}")
+PY
