@@ -116,9 +116,12 @@ def paper_plot(out, algorithm, rows, breaks, spec):
                for c in ("partial", "total") if any(r["failure"] == c for d in datasets for r, _ in diffs[d])]
     p = spec["perturbation"]
     metric = next((r["quality_metric"] for r in rows if r.get("quality_metric")), "")
+    identity = p.get("identity")
+    against = ("the unperturbed runs (%s = %s)" % (p["param"], identity) if identity is not None
+               else "the value of least mean error (no identity given)")
     head = ["set xlabel '%s %s'" % (p["kind"], p["param"]),
-            "set ylabel 'mean ATE RMSE - baseline (m)'",
-            "set title '%s: %s, ATE change against the unperturbed baseline'" % (spec["name"], algorithm),
+            "set ylabel 'mean ATE RMSE minus the baseline''s (m)'",
+            "set title '%s: %s, ATE change against %s'" % (spec["name"], algorithm, against),
             "set key below horizontal", "set grid", "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05",
             "set datafile missing 'NaN'"]
     if coloured:
@@ -203,10 +206,12 @@ def main(argv):
     if not plots:
         page.append("<p>No cell has finished yet: nothing to plot.</p>")
     page += ["<h2>ATE change against the baseline, coloured by input quality (the SLAMFuse paper's plot)</h2>",
-             "<p>Per algorithm, one line per dataset: mean ATE RMSE minus that of the baseline value, each point "
+             "<p>Per algorithm, one line per dataset: mean ATE RMSE minus that of the baseline (%s), each point "
              "coloured by the mean input-quality metric of the perturbed frames (brightness for brightness, "
              "contrast for contrast, sharpness for blur; every frame's at the baseline), + partial and x total "
-             "failures (drawn at the top when the failed runs left no error).</p>"]
+             "failures (drawn at the top when the failed runs left no error).</p>"
+             % html.escape("the unperturbed runs, %s = %s" % (p["param"], p["identity"]) if p.get("identity") is not None
+                           else "the value of least mean error: the sweep names no identity value")]
     page += ["<p><img src='%s.svg' alt='%s'></p>" % (html.escape(b), html.escape(b)) for b in paper]
     if not paper:
         page.append("<p>No error against a baseline to plot yet.</p>")

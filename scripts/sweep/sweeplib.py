@@ -92,6 +92,14 @@ def load(path):
         raise SweepError('perturbation.stage: "input" (before slam-run) or "output" (after it)')
     p.setdefault("windows", {"duration_s": 1, "fraction": 0.1})
     p.setdefault("fixed", {})
+    identity = p.get("identity")
+    if identity is not None:
+        if isinstance(identity, bool) or not isinstance(identity, (int, float)):
+            raise SweepError("perturbation.identity: expected a number (the value that means unperturbed)")
+        if identity not in spec["values"]:
+            # The unperturbed runs are the baseline of the breakpoints and of the paper's plot: a grid
+            # without the identity (the paper's -255..245 step 25) gets it as one more value.
+            spec["values"] = sorted(spec["values"] + [identity])
 
     f = spec["failure"]
     for key in f:

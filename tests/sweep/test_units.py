@@ -45,6 +45,12 @@ class Expansion(unittest.TestCase):
             self.assertEqual(len(cells), expected, path)
             self.assertEqual(len({c["id"] for c in cells}), expected, path)
 
+    def test_a_grid_without_the_identity_gets_it(self):
+        spec = sweeplib.load(os.path.join(ROOT, "examples", "sweeps", "brightness-tum.json"))
+        self.assertEqual(len(spec["values"]), 22)  # -255 ... 245 step 25, and the identity 0
+        self.assertEqual(spec["values"][10:13], [-5, 0, 20])
+        self.assertEqual([c["fuzz"]["rules"] for c in sweeplib.cells(spec) if c["value"] == 0][0], [])
+
     def test_repeats_differ_in_seed_only(self):
         spec = sweeplib.load(os.path.join(HERE, "offset.json"))
         cells = [c for c in sweeplib.cells(spec) if c["value"] == 0.04]
@@ -62,7 +68,8 @@ class Expansion(unittest.TestCase):
         cases = [({"values": []}, "values"), ({"repeats": 0}, "repeats"), ({"colour": 1}, "unknown key"),
                  ({"failure": {"speed": 1}}, "unknown criterion"), ({"algorithms": ["a__b"]}, "no __"),
                  ({"perturbation": {"kind": "blur", "param": "k"}}, "target"),
-                 ({"datasets": {"x": {}}}, "convert")]
+                 ({"datasets": {"x": {}}}, "convert"),
+                 ({"perturbation": {**good["perturbation"], "identity": "0"}}, "identity")]
         with tempfile.TemporaryDirectory() as d:
             for change, message in cases:
                 path = os.path.join(d, "s.json")
@@ -143,6 +150,39 @@ class Aggregation(unittest.TestCase):
             self.assertEqual([(r["status"], r["why"], r["run_rc"]) for r in rows], [("failed", reason, "5")] * 2)
 
 
+def report_of(out, spec, ate, quality, failed, no_error=lambda d, v, r: False):
+    """Expands `spec` into OUT, writes every cell's results by hand (ATE RMSE ate(d, v, r), mean brightness
+    of the perturbed frames quality(d, v, r), every frame's 120 at the identity; failed(d, v, r) fails the
+    cell, no_error(d, v, r) leaves it without error metrics), then runs aggregate.py and report.py."""
+    write(os.path.join(out, "s.json"), json.dumps(spec))
+    subprocess.run([sys.executable, os.path.join(SCRIPTS, "expand.py"), os.path.join(out, "s.json"), out], check=True)
+    identity = spec["perturbation"].get("identity")
+    for c in sweeplib.cells(sweeplib.load(os.path.join(out, "s.json"))):
+        d, v, r = c["dataset"], c["value"], c["repeat"]
+        cell = os.path.join(out, "cells", c["id"])
+        write(os.path.join(cell, "done"), "fuzz_rc=0\nrun_rc=0\neval_rc=0\nwall_s=1\nhost=h\nslurm_job=\n")
+        ev = {"input_metrics": {"brightness": {"mean": 120.0}}}
+        if v != identity:
+            ev["perturbed_input_metrics"] = {"brightness": {"mean": quality(d, v, r)}}
+        if not no_error(d, v, r):
+            e = ate(d, v, r)
+            ev.update(pairs=10, ape={"trans": {"rmse": e, "mean": e, "median": e, "std": 0, "min": 0, "max": e}})
+        bad = failed(d, v, r)
+        ev["failure"] = {"failed": bad, "reason": "tracking lost" if bad else "", "first_frame": None}
+        write(os.path.join(cell, "eval.json"), json.dumps(ev))
+    subprocess.run([sys.executable, os.path.join(SCRIPTS, "aggregate.py"), out], check=True, capture_output=True)
+    subprocess.run([sys.executable, os.path.join(SCRIPTS, "report.py"), out], check=True, capture_output=True)
+
+
+def paper_series(out, algorithm):
+    """The paper plot's gnuplot series (its `plot` line split) and their data blocks as rows of numbers."""
+    script = open(os.path.join(out, "plots", "paper_%s.gp" % algorithm)).read()
+    plot, _, data = script.partition("plot ")[2].partition("\n")
+    blocks = [[[float(x) for x in line.split()] for line in b.strip().split("\n")]
+              for b in data.split("\ne\n") if b.strip()]
+    return script, plot.split(", "), blocks
+
+
 class PaperPlot(unittest.TestCase):
     """The SLAMFuse paper's plot from hand-written cells: two datasets, brightness -2..2, 2 repeats. Cell
     (d, v, r): ATE RMSE = 0.05 (d1) or 0.08 (d2) + 0.1 |v| + 0.01 r; mean brightness of the perturbed frames
@@ -152,27 +192,14 @@ class PaperPlot(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        out = cls.out = cls.tmp.name
+        cls.out = cls.tmp.name
         spec = {"name": "t", "datasets": {"d1": {"convert": "true"}, "d2": {"convert": "true"}}, "algorithms": ["a"],
                 "perturbation": {"kind": "brightness", "param": "delta", "kinds": ["camera"], "identity": 0},
                 "values": [-2, -1, 0, 1, 2], "repeats": 2}
-        write(os.path.join(out, "s.json"), json.dumps(spec))
-        subprocess.run([sys.executable, os.path.join(SCRIPTS, "expand.py"), os.path.join(out, "s.json"), out], check=True)
-        for c in sweeplib.cells(sweeplib.load(os.path.join(out, "s.json"))):
-            d, v, r = c["dataset"], c["value"], c["repeat"]
-            cell = os.path.join(out, "cells", c["id"])
-            write(os.path.join(cell, "done"), "fuzz_rc=0\nrun_rc=0\neval_rc=0\nwall_s=1\nhost=h\nslurm_job=\n")
-            total, partial = d == "d1" and v == -2, d == "d1" and v == 2 and r == 1
-            ate = (0.05 if d == "d1" else 0.08) + 0.1 * abs(v) + 0.01 * r
-            ev = {"input_metrics": {"brightness": {"mean": 120.0}}}
-            if v != 0:
-                ev["perturbed_input_metrics"] = {"brightness": {"mean": 100.0 + 20 * v + r}}
-            if not total:
-                ev.update(pairs=10, ape={"trans": {"rmse": ate, "mean": ate, "median": ate, "std": 0, "min": 0, "max": ate}})
-            ev["failure"] = {"failed": total or partial, "reason": "tracking lost" if total or partial else "", "first_frame": None}
-            write(os.path.join(cell, "eval.json"), json.dumps(ev))
-        subprocess.run([sys.executable, os.path.join(SCRIPTS, "aggregate.py"), out], check=True, capture_output=True)
-        subprocess.run([sys.executable, os.path.join(SCRIPTS, "report.py"), out], check=True, capture_output=True)
+        total = lambda d, v, r: d == "d1" and v == -2
+        partial = lambda d, v, r: d == "d1" and v == 2 and r == 1
+        report_of(cls.out, spec, lambda d, v, r: (0.05 if d == "d1" else 0.08) + 0.1 * abs(v) + 0.01 * r,
+                  lambda d, v, r: 100.0 + 20 * v + r, lambda d, v, r: total(d, v, r) or partial(d, v, r), total)
 
     @classmethod
     def tearDownClass(cls):
@@ -185,12 +212,9 @@ class PaperPlot(unittest.TestCase):
         self.assertAlmostEqual(float(summary[("d1", 0)]["quality_mean"]), 120)
 
     def test_points_colours_marks_and_one_line_per_dataset(self):
-        script = open(os.path.join(self.out, "plots", "paper_a.gp")).read()
-        plot, _, data = script.partition("plot ")[2].partition("\n")
-        series = plot.split(", ")
-        blocks = [b.strip().split("\n") for b in data.split("\ne\n") if b.strip()]
+        script, series, blocks = paper_series(self.out, "a")
         self.assertEqual(len(series), len(blocks) + 2)  # the two key entries of the failure marks
-        rows = lambda i: [[float(x) for x in line.split()] for line in blocks[i]]
+        rows = lambda i: blocks[i]
         lines = [i for i, s in enumerate(series) if "with lines" in s]
         self.assertEqual([series[i].split("title ")[1] for i in lines], ["'d1'", "'d2'"])
         # d2: ATE minus the baseline's = 0.1 |v|; colour from the quality 100 + 20 v + 1.5, 120 at 0.
@@ -233,6 +257,33 @@ class PaperPlot(unittest.TestCase):
                              capture_output=True, text=True, timeout=120).stdout
         self.assertIn('data-images="3"', dom)  # d1, d2 and the paper's plot for a
         self.assertIn('data-images-broken="0"', dom)
+
+
+class PaperPlotBaseline(unittest.TestCase):
+    """A grid without the identity (as the paper's -255..245 step 25 lacks 0): the sweep runs the identity
+    as well, and the plot's differences are against those unperturbed runs, not against the value of least
+    error. Cell (v, r): ATE RMSE 0.25 at v = 0, else 0.1 + 0.05 |v| + 0.01 r."""
+
+    def test_the_identity_runs_and_is_the_baseline(self):
+        spec = {"name": "t", "datasets": {"d": {"convert": "true"}}, "algorithms": ["a"],
+                "perturbation": {"kind": "brightness", "param": "delta", "kinds": ["camera"], "identity": 0},
+                "values": [-2, -1, 1, 2], "repeats": 2}
+        with tempfile.TemporaryDirectory() as out:
+            report_of(out, spec, lambda d, v, r: 0.25 if v == 0 else 0.1 + 0.05 * abs(v) + 0.01 * r,
+                      lambda d, v, r: 100.0 + 20 * v, lambda d, v, r: False)
+            self.assertEqual(sorted(os.listdir(os.path.join(out, "cells"))),
+                             sorted("a__d__v%d__r%d" % (v, r) for v in (-2, -1, 0, 1, 2) for r in (1, 2)))
+            self.assertEqual(json.load(open(os.path.join(out, "cells", "a__d__v0__r1", "fuzz.json")))["rules"], [])
+            breaks = list(csv.DictReader(open(os.path.join(out, "breakpoints.csv"))))
+            self.assertEqual({b["baseline"] for b in breaks}, {"0"})
+            script, series, blocks = paper_series(out, "a")
+            line = blocks[[i for i, s in enumerate(series) if "with lines" in s][0]]
+            # mean ATE minus 0.25: |v| = 1: 0.15 + 0.015 - 0.25 = -0.085; |v| = 2: 0.2 + 0.015 - 0.25 = -0.035
+            self.assertEqual([r[0] for r in line], [-2, -1, 0, 1, 2])
+            for got, want in zip([r[1] for r in line], [-0.035, -0.085, 0, -0.085, -0.035]):
+                self.assertAlmostEqual(got, want)
+            self.assertIn("against the unperturbed runs (delta = 0)", script)
+            self.assertIn("the unperturbed runs, delta = 0", open(os.path.join(out, "report.html")).read())
 
 
 if __name__ == "__main__":
