@@ -31,22 +31,27 @@ template <class F> void rows_parallel(int rows, std::uint64_t seed, F body) {
     });
 }
 
-/// out = clamp(I + n), n ~ N(mean, stddev) per pixel and channel. `draw_8u`: n is first stored in the
-/// image's 8-bit type, so a negative draw becomes 0, as SLAMFuse's CameraSensor::Enhance does (cv::randn
-/// into a CV_8U image, then a saturating add); drawn from our seed, not OpenCV's global generator.
-void add_noise(const cv::Mat& src, cv::Mat& dst, double mean, double stddev, std::uint64_t seed,
-               bool draw_8u) {
+/// out = clamp(I + n), n ~ N(mean, stddev) per pixel and channel, drawn row by row from the seed.
+void add_noise(const cv::Mat& src, cv::Mat& dst, double mean, double stddev, std::uint64_t seed) {
     dst.create(src.size(), src.type());
     const int n = src.cols * src.channels();
     rows_parallel(src.rows, seed, [&](int y, Rng& rng) {
         const std::uint8_t* in = src.ptr<std::uint8_t>(y);
         std::uint8_t* out = dst.ptr<std::uint8_t>(y);
-        for (int i = 0; i < n; ++i) {
-            const double draw = rng.normal(mean, stddev);
-            out[i] = cv::saturate_cast<std::uint8_t>(
-                in[i] + (draw_8u ? cv::saturate_cast<std::uint8_t>(draw) : draw));
-        }
+        for (int i = 0; i < n; ++i)
+            out[i] = cv::saturate_cast<std::uint8_t>(in[i] + rng.normal(mean, stddev));
     });
+}
+
+/// SLAMFuse's noise (CameraSensor::Enhance): cv::randn into an image of the source's 8-bit type, so each
+/// draw is rounded and saturated (a negative one becomes 0), then a saturating add. cv::randn is
+/// theRNG().fill(NORMAL); here the generator is OpenCV's own, seeded, so the bytes are those of
+/// cv::setRNGSeed(seed) followed by SLAMFuse's two calls.
+void randn_add(const cv::Mat& src, cv::Mat& dst, double mean, double stddev, std::uint64_t seed) {
+    cv::Mat noise(src.size(), src.type());
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(mean), cv::Scalar::all(stddev));
+    cv::add(src, noise, dst);
 }
 
 void salt_pepper(const cv::Mat& src, cv::Mat& dst, double fraction, double salt, std::uint64_t seed) {
@@ -122,12 +127,12 @@ void perturb_camera(const std::string& kind, const Values& v, const cv::Mat& src
                     std::uint64_t seed, bool rgb) {
     if (src.depth() != CV_8U) throw std::invalid_argument("camera perturbations need 8-bit images");
     if (kind == "brightness") {
-        const double delta = get(v, "delta");
-        apply_lut(src, dst, [&](double i) { return i + delta; });
+        src.convertTo(dst, -1, 1.0, get(v, "delta")); // SLAMFuse's call: float arithmetic, saturated
     } else if (kind == "contrast") {
+        // in float, as SLAMFuse computes it (for an integer C the same bytes as in double)
         const double c = get(v, "c");
-        const double f = 259.0 * (c + 255.0) / (255.0 * (259.0 - c));
-        apply_lut(src, dst, [&](double i) { return f * (i - 128.0) + 128.0; });
+        const auto f = static_cast<float>(259.0 * (c + 255.0) / (255.0 * (259.0 - c)));
+        apply_lut(src, dst, [&](double i) { return f * (static_cast<float>(i) - 128.0f) + 128.0f; });
     } else if (kind == "gamma") {
         const double g = get(v, "gamma");
         apply_lut(src, dst, [&](double i) { return 255.0 * std::pow(i / 255.0, g); });
@@ -151,9 +156,9 @@ void perturb_camera(const std::string& kind, const Values& v, const cv::Mat& src
         else
             cv::filter2D(src, dst, -1, disc_kernel(r));
     } else if (kind == "noise") {
-        add_noise(src, dst, get(v, "mean"), get(v, "stddev"), seed, false);
+        add_noise(src, dst, get(v, "mean"), get(v, "stddev"), seed);
     } else if (kind == "slamfuse_noise") {
-        add_noise(src, dst, get(v, "mean"), get(v, "stddev"), seed, true);
+        randn_add(src, dst, get(v, "mean"), get(v, "stddev"), seed);
     } else if (kind == "salt_pepper") {
         salt_pepper(src, dst, get(v, "fraction"), get(v, "salt"), seed);
     } else if (kind == "jpeg") {

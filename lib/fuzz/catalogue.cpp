@@ -61,8 +61,7 @@ const std::vector<KindSpec>& catalogue() {
          {{"mean", 0.0, -255, 255, false, "mean"},
           {"stddev", std::nullopt, 0, 255, false, "standard deviation"}},
          "n = clamp(round(N(mean, stddev))) in [0, 255], out = clamp(I + n): SLAMFuse's noise (cv::randn "
-         "into "
-         "an 8-bit image, then a saturating add), so it only brightens"},
+         "into an 8-bit image, then a saturating add), so it only brightens; OpenCV's generator, seeded"},
         {"salt_pepper",
          Family::Camera,
          {{"fraction", std::nullopt, 0, 1, false, "fraction of pixels replaced"},

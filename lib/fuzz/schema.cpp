@@ -78,7 +78,7 @@ json slamfuse_format() {
                    {"kernel_size", integer}, {"brightness", number},
                    {"contrast", number},     {"density", number},
                    {"saturation", number},   {"width", integer},
-                   {"height", integer}};
+                   {"height", integer},      {"value", number}};
     json settings = {{"type", "object"},
                      {"additionalProperties", {{"type", "object"}, {"properties", fields}}}};
     const json id = {{"type", "integer"}, {"minimum", 1}};

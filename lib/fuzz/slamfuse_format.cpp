@@ -3,6 +3,7 @@
 #include "fuzz/json_checks.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -41,12 +42,13 @@ struct CameraSettings {
 };
 
 /// Checks every sensor's settings (numbers; integers where SLAMFuse reads an int) and returns the
-/// camera's. `settings` may be null: then every field is 0.
+/// camera's, each value as SLAMFuse holds it (FilterSettings: float, or int). `settings` may be null:
+/// then every field is 0.
 CameraSettings read_settings(const json* settings, const std::string& path,
                              std::vector<std::string>& warnings) {
     static const std::set<std::string> fields = {
         "mean",    "standard_deviation", "kernel_size", "brightness", "contrast",
-        "density", "saturation",         "width",       "height"};
+        "density", "saturation",         "width",       "height",     "value"};
     static const std::set<std::string> integers = {"kernel_size", "width", "height"};
     CameraSettings camera;
     camera.path = path + ".camera";
@@ -68,7 +70,8 @@ CameraSettings read_settings(const json* settings, const std::string& path,
             if (integers.contains(name) && !v.is_number_integer())
                 fail(vp, name + " is an integer in SLAMFuse, got " + v.dump());
             if (sensor != "camera") continue;
-            const double x = v.get<double>();
+            const double raw = v.get<double>(); // beyond a float's range: refused or clamped below
+            const double x = std::abs(raw) < 3e38 ? static_cast<float>(raw) : raw;
             if (name == "mean") camera.mean = x;
             if (name == "standard_deviation") camera.standard_deviation = x;
             if (name == "kernel_size") camera.kernel_size = x;

@@ -1,11 +1,18 @@
 // SLAMFuse's camera filters on known images, expected values by hand (or from a separate python3 cv2 run,
-// noted where used), and a SLAMFuse config through the stage on the sample stream.
+// noted where used); on real frames against tests/fuzz/reference_slamfuse.py; and a SLAMFuse config
+// through the stage on the sample stream.
 #include "fuzz/camera.hpp"
+#include "fuzz/config.hpp"
 #include "helpers.hpp"
 #include "sample_streams.hpp"
+#include "stream/sha256.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 using namespace slamfuse;
 
@@ -84,6 +91,49 @@ TEST_CASE(
     const cv::Mat bright(8, 8, CV_8UC3, cv::Scalar(200, 200, 200));
     for (int v : pixels(apply("slamfuse_noise", {{"mean", 100}, {"stddev", 10}}, bright)))
         CHECK(v == 255);
+}
+
+TEST_CASE("fuzz slamfuse filters: real TUM and EuRoC frames give the bytes of reference_slamfuse.py "
+          "(OpenCV's blur and seeded randn, float brightness and contrast in numpy)") {
+    std::ifstream in(std::string(SLAMFUSE_SOURCE_DIR) + "/tests/fuzz/reference_slamfuse.json");
+    REQUIRE(in);
+    const auto ref = nlohmann::json::parse(in);
+    test::require_data({"tum/rgbd_dataset_freiburg3_teddy", "euroc/V1_01_easy"});
+    for (const auto& c : ref["cases"]) {
+        INFO(c["image"].get<std::string>() << " " << c["filters"].dump() << " " << c["settings"].dump());
+        const int channels = c["channels"].get<int>();
+        const cv::Mat image = cv::imread(test::data_dir() + "/" + c["image"].get<std::string>(),
+                                         channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+        REQUIRE(!image.empty());
+        // the filters as slam-fuzz reads them from a SLAMFuse config, then applied in order
+        const nlohmann::json config = {
+            {"frames",
+             {{{"id", 1}, {"camera", c["filters"]}, {"sensor_settings", {{"camera", c["settings"]}}}}}}};
+        const fuzz::Config parsed = fuzz::parse_config(config.dump());
+        REQUIRE(parsed.rules.size() == 1);
+        cv::Mat out = image.clone();
+        for (const auto& p : parsed.rules[0].perturb) {
+            fuzz::Values v;
+            for (const auto& [name, param] : p.params)
+                v[name] = param.value;
+            cv::Mat next;
+            fuzz::perturb_camera(p.kind, v, out, next, c["seed"].get<std::uint64_t>());
+            out = next;
+        }
+        REQUIRE(out.isContinuous());
+        const auto& crop = c["crop"];
+        const cv::Mat part = out(cv::Rect(crop["x"].get<int>(), crop["y"].get<int>(),
+                                          crop["width"].get<int>(), crop["height"].get<int>()))
+                                 .clone();
+        static const char* hex = "0123456789abcdef";
+        std::string got;
+        for (std::size_t i = 0; i < part.total() * part.elemSize(); ++i) {
+            got += hex[part.data[i] >> 4];
+            got += hex[part.data[i] & 15];
+        }
+        CHECK(got == crop["hex"].get<std::string>());
+        CHECK(stream::sha256_hex(out.data, out.total() * out.elemSize()) == c["sha256"].get<std::string>());
+    }
 }
 
 TEST_CASE("fuzz slamfuse filters: a SLAMFuse config through the stage: its id 2 is our frame 1") {

@@ -117,6 +117,19 @@ TEST_CASE("fuzz slamfuse: settings per entry, else the top-level ones, and every
     CHECK(param(none.rules[0], 1, "stddev") == 0);
 }
 
+TEST_CASE("fuzz slamfuse: settings are held as SLAMFuse's FilterSettings holds them (float), and its "
+          "\"value\" is read without a warning") {
+    const auto c = parse_config(R"({"frames": [{"id": 1, "camera": ["brightness", "contrast", "noise"],
+        "sensor_settings": {"camera": {"brightness": 0.1, "contrast": -37.3, "standard_deviation": 2.2,
+                                       "value": 3}}}]})");
+    REQUIRE(c.rules.size() == 1);
+    CHECK(param(c.rules[0], 0, "delta") == static_cast<double>(0.1f)); // 0.100000001490116...
+    CHECK(param(c.rules[0], 0, "delta") != 0.1);
+    CHECK(param(c.rules[0], 1, "c") == static_cast<double>(-37.3f));
+    CHECK(param(c.rules[0], 2, "stddev") == static_cast<double>(2.2f));
+    CHECK(c.warnings.empty());
+}
+
 TEST_CASE("fuzz slamfuse: id vs id_range, ids from 1, \"nothing\" skipped silently") {
     const auto c = parse_config(R"({"seed": 9, "frames": [
         {"id": 7, "camera": ["nothing", "brightness"]},
