@@ -359,6 +359,10 @@ class RemoteRunner final : public Runner {
     }
 
     [[noreturn]] void fail(const std::string& when) {
+        // Its output ended: it is ending by itself. A moment for its own exit status (a `docker exec`
+        // client relays the signal that killed the adapter inside only when it exits by itself).
+        for (int i = 0; i < 200 && !timed_out_ && !child_.exited(); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
         child_.kill();
         disarm();
         std::string why;
