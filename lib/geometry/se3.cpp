@@ -1,5 +1,7 @@
 #include "geometry/se3.hpp"
 
+#include "stream/eigen_pose.hpp"
+
 #include <cmath>
 
 namespace slamfuse::geometry {
@@ -12,15 +14,11 @@ Pose3 make_pose(const Eigen::Vector3d& t, const Eigen::Quaterniond& q) {
 }
 
 Pose3 from_stream(const stream::Pose& pose) {
-    return make_pose({pose.t[0], pose.t[1], pose.t[2]},
-                     Eigen::Quaterniond(pose.q[3], pose.q[0], pose.q[1], pose.q[2]));
+    return stream::to_isometry(pose);
 }
 
 stream::Pose to_stream(const Pose3& pose) {
-    Eigen::Quaterniond q(pose.linear());
-    q.normalize();
-    const Eigen::Vector3d& t = pose.translation();
-    return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
+    return stream::to_pose(pose);
 }
 
 double rotation_angle(const Eigen::Matrix3d& R) {

@@ -11,6 +11,7 @@
 // deskew: its pose is the scan's).
 #include "algorithm/registry.hpp"
 #include "run/adapter.hpp"
+#include "stream/eigen_pose.hpp"
 
 #include "laserProcessingClass.h"
 #include "odomEstimationClass.h"
@@ -31,19 +32,6 @@ struct Config {
     double max_dis = 90.0, min_dis = 3.0; // metres (launch/floam.launch)
     double map_resolution = 0.4;          // metres
 };
-
-Eigen::Isometry3d to_isometry(const stream::Pose& p) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(p.q[3], p.q[0], p.q[1], p.q[2]).normalized().toRotationMatrix();
-    T.translation() = Eigen::Vector3d(p.t[0], p.t[1], p.t[2]);
-    return T;
-}
-
-stream::Pose to_stream(const Eigen::Isometry3d& T) {
-    const Eigen::Quaterniond q(T.rotation());
-    const Eigen::Vector3d t = T.translation();
-    return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
-}
 
 class FloamAdapter final : public algorithm::Algorithm {
   public:
@@ -68,7 +56,7 @@ class FloamAdapter final : public algorithm::Algorithm {
         param.setMinDistance(config_.min_dis);
         processing_.init(param);
         odometry_.init(param, config_.map_resolution);
-        T_body_lidar_ = to_isometry(lidar.T_body_sensor);
+        T_body_lidar_ = stream::to_isometry(lidar.T_body_sensor);
     }
 
     algorithm::Output process(const stream::Record& record) override {
@@ -89,7 +77,7 @@ class FloamAdapter final : public algorithm::Algorithm {
         } else {
             odometry_.updatePointsToMap(edge, surf);
         }
-        return {to_stream(T_body_lidar_ * odometry_.odom * T_body_lidar_.inverse()), {}};
+        return {stream::to_pose(stream::body_motion(T_body_lidar_, odometry_.odom)), {}};
     }
 
   private:

@@ -17,6 +17,7 @@
 // with delta upstream's last scan-to-scan motion and t the stream's per-point times (seconds from the stamp).
 #include "algorithm/registry.hpp"
 #include "run/adapter.hpp"
+#include "stream/eigen_pose.hpp"
 
 #include <kiss_icp/pipeline/KissICP.hpp>
 
@@ -48,19 +49,6 @@ Eigen::Vector3d correct_kitti(const Eigen::Vector3d& p) {
     return Eigen::AngleAxisd(kOffset, axis.normalized()) * p;
 }
 
-Eigen::Isometry3d to_isometry(const stream::Pose& p) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(p.q[3], p.q[0], p.q[1], p.q[2]).normalized().toRotationMatrix();
-    T.translation() = Eigen::Vector3d(p.t[0], p.t[1], p.t[2]);
-    return T;
-}
-
-stream::Pose to_stream(const Eigen::Isometry3d& T) {
-    const Eigen::Quaterniond q(T.rotation());
-    const Eigen::Vector3d t = T.translation();
-    return {{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
-}
-
 class KissIcpAdapter final : public algorithm::Algorithm {
   public:
     explicit KissIcpAdapter(Config config) : config_(std::move(config)) {
@@ -84,7 +72,7 @@ class KissIcpAdapter final : public algorithm::Algorithm {
             throw std::invalid_argument("kiss-icp takes exactly one LiDAR; the stream describes " +
                                         std::to_string(sensors.size()));
         if (config_.kitti == Kitti::Auto) config_.kitti = Kitti::Off; // not told the source: not KITTI
-        T_body_lidar_ = to_isometry(sensors.begin()->second.T_body_sensor);
+        T_body_lidar_ = stream::to_isometry(sensors.begin()->second.T_body_sensor);
         pipeline_ = std::make_unique<kiss_icp::pipeline::KissICP>(config_.kiss);
     }
 
@@ -121,7 +109,7 @@ class KissIcpAdapter final : public algorithm::Algorithm {
             }
         }
         Eigen::Isometry3d T(T_wl.matrix());
-        return {to_stream(T_body_lidar_ * T * T_body_lidar_.inverse()), {}};
+        return {stream::to_pose(stream::body_motion(T_body_lidar_, T)), {}};
     }
 
   private:

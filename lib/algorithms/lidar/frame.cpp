@@ -1,6 +1,7 @@
 #include "algorithms/lidar/frame.hpp"
 
 #include "geometry/se3.hpp"
+#include "stream/eigen_pose.hpp"
 #include "stream/reader.hpp"
 
 #include <cmath>
@@ -48,7 +49,7 @@ class LidarAlgorithm final : public algorithm::Algorithm {
         started_ = true;
         lost_ = false;
         // T_world_body with world = body at the first scan: T_bs * T_s0_sk * T_bs^-1.
-        out.pose = to_stream(T_body_sensor_ * *tracked.pose * T_body_sensor_.inverse());
+        out.pose = to_stream(stream::body_motion(T_body_sensor_, *tracked.pose));
         return out;
     }
 
