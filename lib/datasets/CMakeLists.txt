@@ -1,9 +1,4 @@
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
-# OpenCV's codecs only in the module slamfuse-image-files.so (common/image_codec.hpp), loaded on the first
-# image file.
-slamfuse_add_module(image-files common/image_codec.cpp)
-target_link_libraries(slamfuse-image-files PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
-target_include_directories(slamfuse-image-files PRIVATE ${OpenCV_INCLUDE_DIRS})
+# Image files are decoded by lib/stream's module slamfuse-image-codec.so (stream/image_codec.hpp).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # PCL's PCD reader and writer only in the module slamfuse-pcd.so (common/pcd_codec.hpp), loaded on the first
 # PCD file: libpcl_io brings VTK and OpenNI. Debian's PCLConfig.cmake drags in VTK's CMake (see
@@ -41,5 +36,4 @@ add_library(slam_datasets STATIC
  )
 target_link_libraries(slam_datasets PUBLIC slam_dataset_files slam_stream slam_geometry Eigen3::Eigen
                       PRIVATE slam_modules slam_bag yaml-cpp)
-slamfuse_uses_module(slam_datasets image-files)
 slamfuse_uses_module(slam_datasets pcd)

@@ -2,6 +2,7 @@
 #include "diagnose/thumbnails.hpp"
 
 #include "stream/error.hpp"
+#include "stream/pixels.hpp"
 #include "stream/reader.hpp"
 
 #include <algorithm>
@@ -135,8 +136,10 @@ void take(RunData& run, Pending& p, const stream::Reader& reader, const stream::
         if (p.camera < 0) p.camera = r.header.sensor_id;
         if (r.header.sensor_id != p.camera) break;
         ++run.image_records;
-        run.thumbnails[r.header.frame_id] = {reader.sensor(r.header.sensor_id).name,
-                                             encode_thumbnail(image, config.thumbnail_width)};
+        stream::PixelBuffer pixels;
+        run.thumbnails[r.header.frame_id] = {
+            reader.sensor(r.header.sensor_id).name,
+            encode_thumbnail(stream::pixels(image, pixels, r.offset), config.thumbnail_width)};
         break;
     }
     case RecordType::PointCloud: {

@@ -2,6 +2,7 @@
 
 #include "eval/input_metrics.hpp"
 #include "geometry/trajectory_io.hpp"
+#include "stream/pixels.hpp"
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
 
@@ -32,6 +33,7 @@ struct Collected {
     int gt_sensor = -1;
     int first_camera = -1;
     std::size_t normalised = 0; // poses whose quaternion was off norm 1 by more than kQuaternionNormWarn
+    stream::PixelBuffer pixels; // an encoded image's decoded pixels, reused record after record
 };
 
 /// Checks a pose record as the file readers check a line: stamps increasing, a finite position, a
@@ -110,7 +112,7 @@ void collect(Collected& c, const stream::Reader& reader, const stream::Record& r
         if (c.first_camera < 0) c.first_camera = r.header.sensor_id;
         const std::string prefix =
             r.header.sensor_id == c.first_camera ? "" : reader.sensor(r.header.sensor_id).name + "_";
-        const ImageMetrics m = image_metrics(image, config.orb_features);
+        const ImageMetrics m = image_metrics(stream::pixels(image, c.pixels, r.offset), config.orb_features);
         add_input(c, r, prefix + "brightness", m.brightness);
         add_input(c, r, prefix + "contrast", m.contrast);
         add_input(c, r, prefix + "sharpness", m.sharpness);
@@ -119,7 +121,7 @@ void collect(Collected& c, const stream::Reader& reader, const stream::Record& r
     }
     case RecordType::Depth:
         if (config.input_metrics)
-            add_input(c, r, "depth_valid_ratio", depth_valid_ratio(stream::decode<stream::Image>(r)));
+            add_input(c, r, "depth_valid_ratio", depth_valid_ratio(stream::pixels(r, c.pixels)));
         break;
     case RecordType::PointCloud:
         if (config.input_metrics) {

@@ -5,6 +5,7 @@
 #include "fuzz/imu.hpp"
 #include "fuzz/lidar.hpp"
 #include "fuzz/rng.hpp"
+#include "stream/pixels.hpp"
 #include "stream/reader.hpp"
 #include "stream/stage.hpp"
 
@@ -31,6 +32,7 @@ struct Fuzzer::SensorState {
     std::size_t history_depth = 0; // frames of original data kept (delay, duplicate)
     std::deque<std::vector<std::byte>> history;
     std::shared_ptr<ImageBuffers> images; // image and depth results, reused frame after frame
+    stream::PixelBuffer pixels;           // an encoded image's decoded pixels, reused frame after frame
 };
 
 namespace {
@@ -336,15 +338,17 @@ void Fuzzer::process(const stream::Record& record, const stream::Reader& reader,
         return;
     }
     const RecordType type = record.type();
+    // A perturbed image goes out raw (an encoded one is decoded once here): lossless, and no PNG/JPEG
+    // encoder in the pipeline's way (docs/fuzz-config.md).
     if (type == RecordType::Image) {
-        const stream::Image image = stream::decode<stream::Image>(working);
+        const stream::Image image = stream::pixels(working, state.pixels);
         if (!state.images) state.images = make_image_buffers();
         const stream::Image out_image =
             image_perturbations().camera(*state.images, image, steps_of(applied, Family::Camera),
                                          image.format == stream::PixelFormat::Rgb8);
         out.writer().write(RecordType::Image, meta, stream::encode(out_image));
     } else if (type == RecordType::Depth) {
-        const stream::Image image = stream::decode<stream::Image>(working);
+        const stream::Image image = stream::pixels(working, state.pixels);
         const double scale =
             image.format == stream::PixelFormat::Depth16
                 ? (image.depth_scale > 0 ? image.depth_scale : reader.sensor(h.sensor_id).depth_scale)

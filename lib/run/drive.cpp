@@ -2,6 +2,7 @@
 
 #include "errors/errors.hpp"
 #include "run/clock.hpp"
+#include "stream/pixels.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -94,7 +95,7 @@ class Driver {
         }
         try {
             if (!begun_) begin();
-            const Step step = runner_->process(r);
+            const Step step = runner_->process(raw_(r)); // decoded here, outside the algorithm's clock
             if (step.output.pose) {
                 write_pose(meta, *step.output.pose, 0);
                 ++summary_.poses;
@@ -178,6 +179,7 @@ class Driver {
     std::uint64_t fed_frame_ = stream::kNoFrame;
     std::optional<stream::Timing> timing_;
     stream::RecordMeta timing_meta_;
+    stream::RawRecords raw_; // algorithms (and adapters) are handed raw pixels only
     DriveSummary summary_;
 };
 

@@ -33,6 +33,8 @@ const std::pair<PixelFormat, const char*> kPixelFormats[] = {
     {PixelFormat::Mono8, "mono8"}, {PixelFormat::Mono16, "mono16"},   {PixelFormat::Rgb8, "rgb8"},
     {PixelFormat::Bgr8, "bgr8"},   {PixelFormat::Depth16, "depth16"}, {PixelFormat::Depth32F, "depth32f"},
 };
+const std::pair<ImageEncoding, const char*> kImageEncodings[] = {
+    {ImageEncoding::Raw, "raw"}, {ImageEncoding::Png, "png"}, {ImageEncoding::Jpeg, "jpeg"}};
 const std::pair<EventKind, const char*> kEventKinds[] = {
     {EventKind::Initialised, "initialised"},
     {EventKind::TrackingLost, "tracking-lost"},
@@ -55,6 +57,9 @@ SensorKind sensor_kind_from_string(const std::string& name) {
 }
 std::string to_string(PixelFormat format) {
     return print_enum(format, kPixelFormats);
+}
+std::string to_string(ImageEncoding encoding) {
+    return print_enum(encoding, kImageEncodings);
 }
 PixelFormat pixel_format_from_string(const std::string& name) {
     return parse_enum(name, kPixelFormats, "pixel format");

@@ -15,7 +15,7 @@ static_assert(std::endian::native == std::endian::little, "the stream format is 
 /// PNG-style magic: a high-bit byte, the name, CR LF, ^Z, LF (catches text-mode mangling).
 inline constexpr std::array<unsigned char, 8> kMagic{0x89, 'S', 'L', 'F', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::uint16_t kVersionMajor = 1;
-inline constexpr std::uint16_t kVersionMinor = 0;
+inline constexpr std::uint16_t kVersionMinor = 1; // 1.1: encoded images (records.hpp)
 inline constexpr std::size_t kAlignment = 64;
 inline constexpr std::uint64_t kDefaultMaxPayload = std::uint64_t{1} << 30; // 1 GiB
 

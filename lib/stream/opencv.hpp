@@ -24,8 +24,12 @@ inline int cv_type(PixelFormat format) {
     throw std::invalid_argument("no OpenCV type for pixel format");
 }
 
-/// A read-only cv::Mat header over the image's pixels (no copy; valid while the record is).
+/// A read-only cv::Mat header over a raw image's pixels (no copy; valid while the record is). An encoded
+/// image has no pixels to view: take them from stream::pixels() (stream/pixels.hpp) first.
 inline const cv::Mat as_mat(const Image& image) {
+    if (image.encoded())
+        throw std::invalid_argument("an encoded (PNG/JPEG) image has no pixels to view: decode it with "
+                                    "stream::pixels()");
     return cv::Mat(static_cast<int>(image.height), static_cast<int>(image.width), cv_type(image.format),
                    const_cast<std::uint8_t*>(image.data), image.stride);
 }

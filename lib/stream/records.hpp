@@ -135,19 +135,30 @@ struct End {
     bool operator==(const End&) const = default;
 };
 
-/// Image or depth: a 64-byte sub-header, then rows of `stride` bytes from payload offset 64.
-/// Decoded, `data` points into the payload (zero copy); for writing, at the caller's pixels.
+/// How an image or depth record holds its pixels (sub-header field `encoding`, from stream version 1.1):
+/// rows of raw pixels, or the bytes of a PNG or JPEG file (decoded by stream/pixels.hpp when needed).
+enum class ImageEncoding : std::uint32_t { Raw = 0, Png = 1, Jpeg = 2 };
+std::string to_string(ImageEncoding encoding); // "raw", "png", "jpeg"
+
+/// Image or depth: a 64-byte sub-header, then rows of `stride` bytes from payload offset 64, or (encoded)
+/// the bytes of a PNG/JPEG file of `width` x `height` that decodes to `format`, with stride 0.
+/// Decoded, `data` points into the payload (zero copy); for writing, at the caller's pixels or file bytes.
+/// Only a raw image's `data` is pixels: stages that need pixels take them from stream::pixels().
 struct Image {
     std::uint32_t width = 0, height = 0, stride = 0;
     PixelFormat format = PixelFormat::Mono8;
     double depth_scale = 0; // raw units per metre for Depth16
     const std::uint8_t* data = nullptr;
-    std::size_t data_size() const { return std::size_t{stride} * height; }
+    ImageEncoding encoding = ImageEncoding::Raw;
+    std::size_t encoded_size = 0; // bytes of the PNG/JPEG file at `data` (encoded images only)
+    bool encoded() const { return encoding != ImageEncoding::Raw; }
+    std::size_t data_size() const { return encoded() ? encoded_size : std::size_t{stride} * height; }
 };
 struct ImageHeaderWire {
     std::uint32_t width, height, stride, format;
     double depth_scale;
-    std::array<unsigned char, 40> reserved;
+    std::uint32_t encoding; // ImageEncoding; 0 (raw) in every 1.0 stream, where it was reserved
+    std::array<unsigned char, 36> reserved;
 };
 static_assert(sizeof(ImageHeaderWire) == 64);
 

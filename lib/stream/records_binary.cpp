@@ -1,9 +1,11 @@
 // Binary payloads: images, depth, point clouds, IMU batches, poses, timing, end.
 #include "stream/error.hpp"
+#include "stream/image_header.hpp"
 #include "stream/reader.hpp"
 #include "stream/records.hpp"
 
 #include <cstring>
+#include <stdexcept>
 
 namespace slamfuse::stream {
 namespace {
@@ -51,6 +53,39 @@ std::span<const Element> elements(const Record& r, const CloudHeaderWire& h, con
     return {reinterpret_cast<const Element*>(first), static_cast<std::size_t>(h.count)};
 }
 
+/// An encoded image (stream 1.1): stride 0, and a PNG/JPEG file whose own header agrees with the
+/// sub-header (read without decoding: stream/pixels.hpp decodes).
+Image decode_encoded(const Record& r, const ImageHeaderWire& h, PixelFormat format, const std::uint8_t* data) {
+    if (h.encoding > static_cast<std::uint32_t>(ImageEncoding::Jpeg))
+        throw StreamError("image has unknown encoding " + std::to_string(h.encoding) +
+                              " (this build knows 0 raw, 1 PNG, 2 JPEG)",
+                          r.offset);
+    const auto encoding = static_cast<ImageEncoding>(h.encoding);
+    const std::string what = encoding == ImageEncoding::Png ? "PNG" : "JPEG";
+    if (h.stride != 0)
+        throw StreamError(what + " image has stride " + std::to_string(h.stride) + ", expected 0", r.offset);
+    if (format == PixelFormat::Depth32F)
+        throw StreamError(what + " image of pixel format depth32f (no such file exists)", r.offset);
+    const auto file = r.payload.subspan(sizeof(ImageHeaderWire));
+    if (sniff_encoding(file) != encoding)
+        throw StreamError(what + " image payload does not begin with a " + what + " signature", r.offset);
+    EncodedHeader e;
+    try {
+        e = read_encoded_header(file);
+    } catch (const std::invalid_argument& error) {
+        throw StreamError("image payload: " + std::string(error.what()), r.offset);
+    }
+    if (e.width != h.width || e.height != h.height)
+        throw StreamError(what + " payload is " + std::to_string(e.width) + "x" + std::to_string(e.height) +
+                              ", its sub-header says " + std::to_string(h.width) + "x" +
+                              std::to_string(h.height),
+                          r.offset);
+    Image image{h.width, h.height, 0, format, h.depth_scale, data};
+    image.encoding = encoding;
+    image.encoded_size = file.size();
+    return image;
+}
+
 template <class Element> Payload encode_elements(std::span<const Element> items) {
     CloudHeaderWire h{};
     h.count = items.size();
@@ -67,6 +102,8 @@ Payload encode(const Image& image) {
     h.stride = image.stride;
     h.format = static_cast<std::uint32_t>(image.format);
     h.depth_scale = image.depth_scale;
+    h.encoding = static_cast<std::uint32_t>(image.encoding);
+    if (image.encoded()) h.stride = 0;
     return {bytes_of(h), {reinterpret_cast<const std::byte*>(image.data), image.data_size()}};
 }
 
@@ -76,6 +113,8 @@ template <> Image decode<Image>(const Record& r) {
     if (!valid_format(h.format))
         throw StreamError("image has unknown pixel format " + std::to_string(h.format), r.offset);
     const auto format = static_cast<PixelFormat>(h.format);
+    const auto* data = reinterpret_cast<const std::uint8_t*>(r.payload.data() + sizeof(ImageHeaderWire));
+    if (h.encoding != 0) return decode_encoded(r, h, format, data);
     const std::uint64_t row = std::uint64_t{h.width} * bytes_per_pixel(format);
     if (h.stride < row)
         throw StreamError("image stride " + std::to_string(h.stride) + " is less than a row of " +
@@ -86,9 +125,7 @@ template <> Image decode<Image>(const Record& r) {
                               " (stride " + std::to_string(h.stride) + ") does not fill its " +
                               std::to_string(r.payload.size()) + "-byte payload",
                           r.offset);
-    return {h.width,       h.height,
-            h.stride,      format,
-            h.depth_scale, reinterpret_cast<const std::uint8_t*>(r.payload.data() + sizeof(ImageHeaderWire))};
+    return {h.width, h.height, h.stride, format, h.depth_scale, data};
 }
 
 Payload encode(const PointCloud& cloud) {

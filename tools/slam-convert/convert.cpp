@@ -6,7 +6,8 @@
 
 namespace slamfuse::convert_tool {
 
-int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader) {
+int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader,
+            bool keep_encoded) {
     cli::Output file(io.output, io.force, io.compress);
     stream::Writer writer(file.fd(), {.compression = file.compression()});
     cli::Progress progress(cli::progress_wanted(io.quiet, io.output == "-"));
@@ -14,7 +15,8 @@ int convert(const cli::StreamOptions& io, const Invocation& invocation, const Re
                                      [&progress](std::uint64_t written, std::uint64_t total) {
                                          progress.set_total(total);
                                          progress.update(written);
-                                     }};
+                                     },
+                                     keep_encoded};
     const datasets::ConvertReport report =
         reader(context); // a DatasetError exits 1 (a UsageError 2), with no end record
     writer.finish();

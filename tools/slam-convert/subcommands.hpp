@@ -33,20 +33,27 @@ Subcommand add_export(CLI::App& app);
 
 using Reader = std::function<datasets::ConvertReport(datasets::ConvertContext&)>;
 /// Runs one reader into the output and prints its warnings; the end record goes out only when the reader
-/// succeeded.
-int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader);
+/// succeeded. `keep_encoded`: PNG/JPEG image files go in as they are (ConvertContext::keep_encoded).
+int convert(const cli::StreamOptions& io, const Invocation& invocation, const Reader& reader,
+            bool keep_encoded = false);
 
-/// A conversion subcommand: `cmd` with its options bound to `options`, then -o; it runs
-/// `reader(*options, context)` through convert().
+/// A conversion subcommand: `cmd` with its options bound to `options`, then -o (and --keep-encoded when
+/// the reader reads image files); it runs `reader(*options, context)` through convert().
 template <class Options, class ReaderFunction>
 Subcommand conversion(CLI::App* cmd, std::shared_ptr<Options> options, const Invocation& invocation,
-                      ReaderFunction reader) {
+                      ReaderFunction reader, bool image_files = true) {
     const auto io = std::make_shared<cli::StreamOptions>();
+    const auto keep_encoded = std::make_shared<bool>(false);
     cli::add_output(*cmd, *io);
     cli::add_quiet(*cmd, *io);
+    if (image_files)
+        cmd->add_flag("--keep-encoded", *keep_encoded,
+                      "store PNG/JPEG image files as they are (decoded when a stage needs pixels; a stream "
+                      "1.1 feature) instead of as raw pixels");
     return {cmd, [=] {
-                return convert(*io, invocation,
-                               [&](datasets::ConvertContext& c) { return reader(*options, c); });
+                return convert(
+                    *io, invocation, [&](datasets::ConvertContext& c) { return reader(*options, c); },
+                    *keep_encoded);
             }};
 }
 

@@ -54,9 +54,12 @@ Subcommand add_synthetic(CLI::App& app, const Invocation& invocation) {
     cmd->add_option("--width", c.camera.width, "camera image width")->capture_default_str();
     cmd->add_option("--height", c.camera.height, "camera image height")->capture_default_str();
     cmd->parse_complete_callback([o] { complete_config(*o); }); // before any output is opened
-    return conversion(cmd, o, invocation, [](const SyntheticOptions& options, datasets::ConvertContext& ctx) {
-        return datasets::synthetic::generate(options.config, ctx);
-    });
+    return conversion(
+        cmd, o, invocation,
+        [](const SyntheticOptions& options, datasets::ConvertContext& ctx) {
+            return datasets::synthetic::generate(options.config, ctx);
+        },
+        false); // rendered pixels, no image files
 }
 
 } // namespace slamfuse::convert_tool

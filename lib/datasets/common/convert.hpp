@@ -26,6 +26,9 @@ struct ConvertContext {
     /// Told after each frame: frames written so far, and how many the reader will write (0: not known).
     /// A tool's progress line (lib/cli/progress.hpp) listens here; a reader prints nothing itself.
     std::function<void(std::uint64_t written, std::uint64_t total)> on_frame = {};
+    /// Image files that are PNG or JPEG go into the stream as they are (encoded image records, decoded by
+    /// stream/pixels.hpp when a stage needs pixels); false: every image is decoded into raw pixels.
+    bool keep_encoded = false;
 };
 
 /// A reader's frame is written: counts it in `report` and tells `out.on_frame`.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 
@@ -20,6 +21,15 @@ void require_file(const std::string& path, const std::string& what) {
 }
 void require_dir(const std::string& path, const std::string& what) {
     if (!is_dir(path)) throw DatasetError(path + ": missing " + what + " folder");
+}
+
+std::vector<std::byte> read_bytes(const std::string& path, const std::string& what) {
+    require_file(path, what);
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::byte> bytes(fs::file_size(path));
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+        throw DatasetError(path + ": cannot read the " + what);
+    return bytes;
 }
 
 std::vector<std::string> list_files(const std::string& dir, const std::string& ext) {

@@ -1,5 +1,7 @@
 #pragma once
-// Decoding image files (PNG, ...) into image/depth records. OpenCV stays inside image_file.cpp.
+// Image files (PNG, ...) into image/depth records, decoded or kept encoded. OpenCV stays in the module
+// stream/image_codec.hpp.
+#include "datasets/common/convert.hpp"
 #include "stream/records.hpp"
 #include "stream/writer.hpp"
 
@@ -20,11 +22,14 @@ ImageShape probe_image(const std::string& path, stream::PixelFormat format);
 /// Decodes `path` and takes its format from the file: Mono8 (8-bit gray), Rgb8 (colour), Mono16 (16-bit).
 ImageShape probe_image_any(const std::string& path);
 
-/// Decodes `path` and writes it as one image (or depth) record; the shape must equal `expected`.
-void write_image_file(stream::Writer& writer, stream::RecordType type, const stream::RecordMeta& meta,
+/// Writes `path` as one image (or depth) record of `expected`'s shape (else DatasetError): decoded, or,
+/// with `out.keep_encoded` and a PNG or JPEG file, its bytes as they are (an encoded record, its size read
+/// from the file's header without decoding it; a 16-bit format needs a 16-bit one-channel PNG).
+void write_image_file(ConvertContext& out, stream::RecordType type, const stream::RecordMeta& meta,
                       const std::string& path, const ImageShape& expected, double depth_scale = 0);
 
-/// Writes pixels to a PNG file (Rgb8 is stored as a colour PNG, Depth16/Mono16 as 16-bit).
+/// Writes raw pixels (stream::pixels()) to a PNG file (Rgb8 is stored as a colour PNG, Depth16/Mono16 as
+/// 16-bit).
 void write_png(const std::string& path, const stream::Image& image);
 
 } // namespace slamfuse::datasets

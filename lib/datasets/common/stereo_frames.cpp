@@ -15,10 +15,10 @@ void write_stereo_frames(ConvertContext& out, const StereoFrames& s, ConvertRepo
     for (std::size_t f = 0; f < n; ++f) {
         write_imu(writer, kStereoImu, f, stamps[f], s.imu.samples, imu_bounds[f], imu_bounds[f + 1]);
         write_poses(writer, kStereoGt, f, s.gt, gt_bounds[f], gt_bounds[f + 1]);
-        write_image_file(writer, stream::RecordType::Image, {kStereoLeft, f, stamps[f]}, s.left.files[f],
+        write_image_file(out, stream::RecordType::Image, {kStereoLeft, f, stamps[f]}, s.left.files[f],
                          s.shape);
         if (s.right)
-            write_image_file(writer, stream::RecordType::Image, {kStereoRight, f, s.right->stamps[f]},
+            write_image_file(out, stream::RecordType::Image, {kStereoRight, f, s.right->stamps[f]},
                              s.right->files[f], s.shape);
         frame_written(out, report, n);
     }

@@ -5,6 +5,7 @@
 #include "datasets/common/pcd.hpp"
 #include "datasets/common/text.hpp"
 #include "geometry/se3.hpp"
+#include "stream/pixels.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +39,7 @@ ExportReport export_stream(stream::Reader& reader, const ExportOptions& o) {
     std::map<std::uint16_t, geometry::Trajectory> per_frame, final_poses;
     std::map<std::string, std::size_t> images_of_sensor;
     ExportReport report;
+    stream::PixelBuffer pixels;
     while (const stream::Record* r = reader.next()) {
         const auto t = r->type();
         if (t == pose_type) {
@@ -58,7 +60,7 @@ ExportReport export_stream(stream::Reader& reader, const ExportOptions& o) {
             char file[32];
             std::snprintf(file, sizeof file, "%06llu.png",
                           static_cast<unsigned long long>(r->header.frame_id));
-            write_png(join(dir, file), stream::decode<stream::Image>(*r));
+            write_png(join(dir, file), stream::pixels(*r, pixels));
             ++report.images;
         } else if (!o.clouds_dir.empty() && t == stream::RecordType::PointCloud &&
                    r->header.frame_id >= o.first_frame && r->header.frame_id <= o.last_frame) {

@@ -175,7 +175,7 @@ ConvertReport convert_extracted(const RosbagOptions& o, ConvertContext& out) {
     const auto write_data = [&](std::size_t i, std::uint64_t f, std::size_t n) {
         const StampedFiles& d = *data[i];
         if (&d == &images)
-            return write_image_file(out.writer, stream::RecordType::Image, {kTimedCamera, f, d.stamps[n]},
+            return write_image_file(out, stream::RecordType::Image, {kTimedCamera, f, d.stamps[n]},
                                     d.files[n], shape);
         const std::vector<stream::Point> points = read_pcd(d.files[n], d.stamps[n]);
         out.writer.write(stream::RecordMeta{kTimedLidar, f, d.stamps[n]}, stream::PointCloud{points});

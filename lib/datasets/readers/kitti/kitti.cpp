@@ -121,8 +121,9 @@ KittiIds describe_sensors(stream::Writer& writer, const KittiSequence& s, std::v
 }
 
 /// Frame f: the OXTS sample, the ground-truth pose, every camera's image, the scan.
-void write_frame(stream::Writer& writer, const KittiSequence& s, const KittiIds& ids,
+void write_frame(ConvertContext& out, const KittiSequence& s, const KittiIds& ids,
                  const std::vector<ImageShape>& shapes, std::size_t f) {
+    stream::Writer& writer = out.writer;
     if (ids.imu != stream::kNoSensor) {
         const OxtsPacket& p = s.oxts[f];
         const stream::ImuSample sample{s.gt_stamps[f], {p.wx, p.wy, p.wz}, {p.ax, p.ay, p.az}};
@@ -132,7 +133,7 @@ void write_frame(stream::Writer& writer, const KittiSequence& s, const KittiIds&
         write_pose(writer, ids.gt, f, s.gt_stamps[f], geometry::to_stream(s.gt[f]));
     for (std::size_t i = 0; i < s.cameras.size(); ++i) {
         const KittiCamera& cam = s.cameras[i];
-        write_image_file(writer, stream::RecordType::Image, {ids.cameras[i], f, cam.stamps[f]}, cam.files[f],
+        write_image_file(out, stream::RecordType::Image, {ids.cameras[i], f, cam.stamps[f]}, cam.files[f],
                          shapes[i]);
     }
     if (ids.lidar != stream::kNoSensor) {
@@ -166,7 +167,7 @@ ConvertReport convert_kitti(const KittiOptions& o, ConvertContext& out) {
     std::vector<ImageShape> shapes;
     const KittiIds ids = describe_sensors(out.writer, s, shapes);
     for (std::size_t f = 0; f < s.frames; ++f) {
-        write_frame(out.writer, s, ids, shapes, f);
+        write_frame(out, s, ids, shapes, f);
         frame_written(out, report, s.frames);
     }
     return report;

@@ -138,9 +138,9 @@ ConvertReport convert_tum(const TumOptions& o, ConvertContext& out) {
         write_imu(out.writer, kAccel, f, p.frame_stamps[f], p.accel, accel_bounds[f], accel_bounds[f + 1]);
         write_poses(out.writer, kGt, f, p.gt, gt_bounds[f], gt_bounds[f + 1]);
         const auto [i, j] = p.pairs[f];
-        write_image_file(out.writer, stream::RecordType::Image, {kRgb, f, p.rgb.stamps[i]}, p.rgb.files[i],
+        write_image_file(out, stream::RecordType::Image, {kRgb, f, p.rgb.stamps[i]}, p.rgb.files[i],
                          rgb_shape);
-        write_image_file(out.writer, stream::RecordType::Depth, {kDepth, f, p.depth.stamps[j]},
+        write_image_file(out, stream::RecordType::Depth, {kDepth, f, p.depth.stamps[j]},
                          p.depth.files[j], depth_shape, o.depth_scale);
         frame_written(out, report, n);
     }
