@@ -23,8 +23,9 @@ std::uint32_t big_endian(std::span<const std::byte> f, std::size_t at, int bytes
 /// PNG (ISO/IEC 15948): the signature, then the IHDR chunk: u32 length 13, "IHDR", u32 width, u32
 /// height, u8 bit depth, u8 colour type (0 gray, 2 RGB, 3 palette, 4 gray+alpha, 6 RGBA), ...
 EncodedHeader png_header(std::span<const std::byte> f) {
-    if (f.size() < 8 + 8 + 13) throw std::invalid_argument("PNG data of " + std::to_string(f.size()) +
-                                                           " bytes is shorter than its header");
+    if (f.size() < 8 + 8 + 13)
+        throw std::invalid_argument("PNG data of " + std::to_string(f.size()) +
+                                    " bytes is shorter than its header");
     if (big_endian(f, 8, 4) != 13 || std::memcmp(f.data() + 12, "IHDR", 4) != 0)
         throw std::invalid_argument("PNG data does not begin with an IHDR chunk");
     EncodedHeader h{ImageEncoding::Png, big_endian(f, 16, 4), big_endian(f, 20, 4), int(byte_at(f, 24)), 0};
@@ -65,7 +66,8 @@ EncodedHeader jpeg_header(std::span<const std::byte> f) {
             throw std::invalid_argument("JPEG data has no start-of-frame marker before its scan");
         if (at + 2 > f.size()) throw std::invalid_argument("JPEG data is cut inside a marker");
         const std::size_t length = big_endian(f, at, 2);
-        const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+        const bool sof =
+            marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
         if (sof) {
             if (length < 8 || at + 8 > f.size()) throw std::invalid_argument("JPEG start-of-frame is cut");
             EncodedHeader h{ImageEncoding::Jpeg, big_endian(f, at + 5, 2), big_endian(f, at + 3, 2),
@@ -75,7 +77,8 @@ EncodedHeader jpeg_header(std::span<const std::byte> f) {
             if (h.width == 0) throw std::invalid_argument("JPEG header says 0 pixels wide");
             return h;
         }
-        if (length < 2) throw std::invalid_argument("JPEG marker segment of length " + std::to_string(length));
+        if (length < 2)
+            throw std::invalid_argument("JPEG marker segment of length " + std::to_string(length));
         at += length;
     }
 }
@@ -83,7 +86,8 @@ EncodedHeader jpeg_header(std::span<const std::byte> f) {
 } // namespace
 
 ImageEncoding sniff_encoding(std::span<const std::byte> f) {
-    if (f.size() >= kPngSignature.size() && std::memcmp(f.data(), kPngSignature.data(), kPngSignature.size()) == 0)
+    if (f.size() >= kPngSignature.size() &&
+        std::memcmp(f.data(), kPngSignature.data(), kPngSignature.size()) == 0)
         return ImageEncoding::Png;
     if (f.size() >= 3 && byte_at(f, 0) == 0xFF && byte_at(f, 1) == 0xD8 && byte_at(f, 2) == 0xFF)
         return ImageEncoding::Jpeg;

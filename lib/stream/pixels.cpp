@@ -22,9 +22,8 @@ Image pixels(const Image& image, PixelBuffer& buffer, std::uint64_t offset) {
     }
     const std::span file(reinterpret_cast<const std::byte*>(image.data), image.encoded_size);
     if (const char* error = codec->decode(file, image.format, buffer))
-        throw StreamError(what + " image payload cannot be decoded to " + to_string(image.format) + ": " +
-                              error,
-                          offset);
+        throw StreamError(
+            what + " image payload cannot be decoded to " + to_string(image.format) + ": " + error, offset);
     if (buffer.width != image.width || buffer.height != image.height)
         throw StreamError(what + " image payload decodes to " + std::to_string(buffer.width) + "x" +
                               std::to_string(buffer.height) + ", its sub-header says " +

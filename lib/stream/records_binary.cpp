@@ -55,7 +55,8 @@ std::span<const Element> elements(const Record& r, const CloudHeaderWire& h, con
 
 /// An encoded image (stream 1.1): stride 0, and a PNG/JPEG file whose own header agrees with the
 /// sub-header (read without decoding: stream/pixels.hpp decodes).
-Image decode_encoded(const Record& r, const ImageHeaderWire& h, PixelFormat format, const std::uint8_t* data) {
+Image decode_encoded(const Record& r, const ImageHeaderWire& h, PixelFormat format,
+                     const std::uint8_t* data) {
     if (h.encoding > static_cast<std::uint32_t>(ImageEncoding::Jpeg))
         throw StreamError("image has unknown encoding " + std::to_string(h.encoding) +
                               " (this build knows 0 raw, 1 PNG, 2 JPEG)",

@@ -1,7 +1,7 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Independent reference for encoded images: the pixels OpenCV's Python binding reads from image files.
 
-Usage: reference_pixels.py MODE FILE...  with MODE gray (cv2.IMREAD_GRAYSCALE), rgb (cv2.IMREAD_COLOR,
+Usage: /usr/bin/python3 reference_pixels.py MODE FILE...  with MODE gray (cv2.IMREAD_GRAYSCALE), rgb (cv2.IMREAD_COLOR,
 channels turned to R, G, B) or depth16 (cv2.IMREAD_ANYDEPTH, must be 16-bit). Prints one line a file:
 WIDTH HEIGHT SHA256 of the rows of pixels, packed, little-endian for 16-bit, and the file's size in bytes.
 """

@@ -4,7 +4,7 @@
 # slam-fuzz writes the frames it perturbs raw and passes the others on encoded; the pipeline
 # convert --keep-encoded | fuzz | run orb | eval gives the raw pipeline's result, read from a file (mmap)
 # and from a pipe; a corrupt PNG payload exits 3 naming its record's byte offset, after the good records.
-set -eu
+set -euo pipefail
 bin=${1:?bin dir}
 teddy=${SLAM_DATA:-$(dirname "$0")/../../../shared/data}/tum/rgbd_dataset_freiburg3_teddy
 [ -d "$teddy" ] || { echo "encoded-tools: $teddy is absent (TUM RGB-D fr3/teddy slice: README, 'Data')"; exit 77; }
@@ -27,8 +27,8 @@ print(" ".join(f"{k}={v}" for k, v in sorted(count.items())))
 PY
 }
 
-"$bin/slam-convert" tum "$teddy" --keep-encoded -q -o "$dir/enc.slf"
-"$bin/slam-convert" tum "$teddy" -q -o "$dir/raw.slf"
+"$bin/slam-convert" tum "$teddy" --keep-encoded -q -o "$dir/enc.slf" 2>/dev/null
+"$bin/slam-convert" tum "$teddy" -q -o "$dir/raw.slf" 2>/dev/null
 [ "$(encodings "$dir/enc.slf")" = "depth:1=157 image:1=157" ] || fail "encoded: $(encodings "$dir/enc.slf")"
 [ "$(encodings "$dir/raw.slf")" = "depth:0=157 image:0=157" ] || fail "raw: $(encodings "$dir/raw.slf")"
 "$bin/slam-convert" info -i "$dir/enc.slf" >"$dir/info.txt"
@@ -47,7 +47,8 @@ JSON
     fail "fuzzed: $(encodings "$dir/enc-fuzzed.slf")"
 
 # The whole pipeline, encoded and raw, through files (mmap) and pipes: the same estimates and metrics.
-result() { python3 -c 'import json, sys; j = json.load(sys.stdin); [j.pop(k, None) for k in ("inputs", "tool", "input")]; print(json.dumps(j, sort_keys=True))'; }
+# Everything but the run's own cost (timing, memory), which differs from run to run.
+result() { python3 -c 'import json, sys; j = json.load(sys.stdin); [j.pop(k, None) for k in ("timing", "memory")]; print(json.dumps(j, sort_keys=True))'; }
 "$bin/slam-convert" tum "$teddy" --keep-encoded -q | "$bin/slam-fuzz" -c "$dir/fuzz.json" |
     "$bin/slam-run" orb --max-frames 40 -q | "$bin/slam-eval" --json -q >"$dir/enc-pipe.json"
 "$bin/slam-run" orb --max-frames 40 -q -i "$dir/raw-fuzzed.slf" -o "$dir/raw-run.slf"

@@ -29,7 +29,8 @@ stream::DecodedImage decode(const std::string& path, stream::PixelFormat format)
     return image;
 }
 
-void check_size(const std::string& path, std::uint32_t width, std::uint32_t height, const ImageShape& expected) {
+void check_size(const std::string& path, std::uint32_t width, std::uint32_t height,
+                const ImageShape& expected) {
     if (width != expected.width || height != expected.height)
         throw DatasetError(path + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
                            ", the sequence's images are " + std::to_string(expected.width) + "x" +
@@ -52,8 +53,8 @@ bool write_encoded(ConvertContext& out, stream::RecordType type, const stream::R
         expected.format == stream::PixelFormat::Depth16 || expected.format == stream::PixelFormat::Mono16;
     if (sixteen && (h.encoding != stream::ImageEncoding::Png || h.bit_depth != 16 || h.channels != 1))
         throw DatasetError(path + ": expected a 16-bit single-channel image");
-    stream::Image view{expected.width, expected.height, 0, expected.format, depth_scale,
-                       reinterpret_cast<const std::uint8_t*>(file.data())};
+    stream::Image view{expected.width,  expected.height, 0,
+                       expected.format, depth_scale,     reinterpret_cast<const std::uint8_t*>(file.data())};
     view.encoding = h.encoding;
     view.encoded_size = file.size();
     out.writer.write(type, meta, stream::encode(view));

@@ -140,8 +140,8 @@ ConvertReport convert_tum(const TumOptions& o, ConvertContext& out) {
         const auto [i, j] = p.pairs[f];
         write_image_file(out, stream::RecordType::Image, {kRgb, f, p.rgb.stamps[i]}, p.rgb.files[i],
                          rgb_shape);
-        write_image_file(out, stream::RecordType::Depth, {kDepth, f, p.depth.stamps[j]},
-                         p.depth.files[j], depth_shape, o.depth_scale);
+        write_image_file(out, stream::RecordType::Depth, {kDepth, f, p.depth.stamps[j]}, p.depth.files[j],
+                         depth_shape, o.depth_scale);
         frame_written(out, report, n);
     }
     // Ground truth after the last frame still belongs to the sequence: it goes with the last frame.
