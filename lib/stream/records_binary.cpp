@@ -81,6 +81,13 @@ Image decode_encoded(const Record& r, const ImageHeaderWire& h, PixelFormat form
                               ", its sub-header says " + std::to_string(h.width) + "x" +
                               std::to_string(h.height),
                           r.offset);
+    // As for a raw payload, the pixels must fit the payload cap: a small file never claims a huge buffer.
+    const std::uint64_t decoded = std::uint64_t{h.width} * h.height * bytes_per_pixel(format);
+    if (decoded > kDefaultMaxPayload)
+        throw StreamError(what + " image of " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                              " decodes to " + std::to_string(decoded) + " bytes, above the payload cap of " +
+                              std::to_string(kDefaultMaxPayload),
+                          r.offset);
     Image image{h.width, h.height, 0, format, h.depth_scale, data};
     image.encoding = encoding;
     image.encoded_size = file.size();

@@ -255,6 +255,14 @@ TEST_CASE("a 1.0 reader refuses an encoded image, and so do bad encoded payloads
     refused(with_u32(24, 2), false, "JPEG image payload does not begin with a JPEG signature");
     refused(with_u32(8, 40), false, "stride 40, expected 0");
     refused(with_u32(0, 41), false, "PNG payload is 40x30, its sub-header says 41x30");
+    // A PNG claiming 70000 x 70000 gray pixels (4.9 GB) in its IHDR and sub-header alike: refused unread.
+    auto huge = with_u32(0, 70000); // the sub-header's width
+    const std::uint32_t tall = 70000;
+    std::memcpy(huge.data() + payload + 4, &tall, 4);       // and height
+    const unsigned char side[4] = {0x00, 0x01, 0x11, 0x70}; // 70000 big-endian: IHDR's width and height
+    std::memcpy(huge.data() + payload + 64 + 16, side, 4);
+    std::memcpy(huge.data() + payload + 64 + 20, side, 4);
+    refused(huge, false, "decodes to 4900000000 bytes, above the payload cap");
 
     // A corrupt PNG payload: the header agrees, the compressed data do not decode.
     auto corrupt = good;
