@@ -170,6 +170,7 @@ TEST_CASE("bad starts: empty, garbage, wrong magic, text-mode mangling, unknown 
     expect(mangled, "text-mode");
     auto future = good;
     put<std::uint16_t>(future, 8, 2);
+    put<std::uint16_t>(future, 10, 0);
     expect(future, "unsupported stream version 2.0");
     auto header = good;
     header[20] ^= std::byte{1};
