@@ -111,8 +111,12 @@ struct Window {
     std::string pipeline;          // the recorded upstream stages | replay
 };
 
-/// Windows [f - N, f + N] around each frame of interest, clamped to the run and merged when they
-/// overlap or touch; ranked by their best frame's score.
+/// The runs of lost frames (series "lost" = 1) as [first, last] frame ids, in frame order.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> lost_runs(const RunData& run);
+
+/// Windows [f - N, e + N] around each frame of interest f, where e is the last frame of the run of lost
+/// frames that holds f (f itself when f is not lost: a failure's window spans it until tracking is
+/// back), clamped to the run and merged when they overlap or touch; ranked by their best frame's score.
 std::vector<Window> make_windows(const RunData& run, const std::vector<FrameOfInterest>& frames,
                                  const Config& config);
 

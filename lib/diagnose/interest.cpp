@@ -90,6 +90,20 @@ std::vector<double> series(const RunData& run, const std::string& name) {
     return v;
 }
 
+std::vector<std::pair<std::uint64_t, std::uint64_t>> lost_runs(const RunData& run) {
+    const std::vector<double> lost = series(run, "lost");
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> runs;
+    for (std::size_t i = 0; i < lost.size(); ++i) {
+        if (lost[i] != 1) continue;
+        const std::uint64_t f = run.frames[i].frame;
+        if (i > 0 && lost[i - 1] == 1)
+            runs.back().second = f;
+        else
+            runs.emplace_back(f, f);
+    }
+    return runs;
+}
+
 std::vector<FrameOfInterest> frames_of_interest(const RunData& run, const Config& c) {
     std::map<std::uint64_t, FrameOfInterest> found;
     const auto add = [&](std::uint64_t frame, std::int64_t stamp, Reason r) {

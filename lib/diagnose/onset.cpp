@@ -148,14 +148,9 @@ void onset_changes(const RunData& run, Window& w, const Config& c) {
         if (change != 0) m.moved = first_moved(v, w.onset, before, m.onset_spread, change, c);
     }
     // The run of lost frames (no pose once posing had begun) from the first lost frame at or after the onset.
-    const std::vector<double> lost = series(run, "lost");
-    for (std::size_t i = 0; i < lost.size(); ++i) {
-        const std::uint64_t f = run.frames[i].frame;
-        if (f < w.onset || lost[i] != 1) continue;
-        if (f > w.last) break;
-        w.lost_first = f;
-        for (std::size_t j = i; j < lost.size() && lost[j] == 1; ++j)
-            w.lost_last = run.frames[j].frame;
+    for (const auto& [first, last] : lost_runs(run)) {
+        if (last < w.onset) continue;
+        if (std::max(first, w.onset) <= w.last) w.lost_first = std::max(first, w.onset), w.lost_last = last;
         break;
     }
     rank_causes(w);

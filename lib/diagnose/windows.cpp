@@ -1,4 +1,4 @@
-// Windows around the frames of interest, merged where they overlap.
+// Windows around the frames of interest (and the lost runs they begin), merged where they overlap.
 #include "diagnose/diagnose.hpp"
 
 #include <algorithm>
@@ -22,10 +22,16 @@ std::vector<Window> make_windows(const RunData& run, const std::vector<FrameOfIn
     std::vector<FrameOfInterest> by_frame = frames;
     std::sort(by_frame.begin(), by_frame.end(),
               [](const auto& a, const auto& b) { return a.frame < b.frame; });
+    const auto runs = lost_runs(run);
     std::vector<Window> windows;
     for (const FrameOfInterest& f : by_frame) {
+        // A lost frame's window reaches past the end of its run of lost frames: the failure lasts until
+        // tracking is back, and its frames must not count as the baseline outside every window.
+        std::uint64_t end = f.frame;
+        for (const auto& [run_first, run_last] : runs)
+            if (run_first <= f.frame && f.frame <= run_last) end = run_last;
         const std::uint64_t first = f.frame - std::min<std::uint64_t>(f.frame - lo, c.window);
-        const std::uint64_t last = f.frame + std::min<std::uint64_t>(hi - f.frame, c.window);
+        const std::uint64_t last = end + std::min<std::uint64_t>(hi - end, c.window);
         if (windows.empty() || first > windows.back().last + 1) {
             Window w;
             w.first = first;

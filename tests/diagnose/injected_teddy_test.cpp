@@ -27,8 +27,9 @@ TEST_CASE("diagnose: teddy darkened at frames 60-89 makes orb lose track: the br
     INFO(injected.run.err);
     REQUIRE(injected.run.exit_code == 0);
     const auto& j = injected.diagnosis;
-    const Run ref_run = sh("python3 " SLAMFUSE_SOURCE_DIR "/tests/diagnose/reference_onset.py " +
-                           injected.dir + "/enriched.slf 60");
+    const std::string reference = "python3 " SLAMFUSE_SOURCE_DIR "/tests/diagnose/reference_onset.py " +
+                                  injected.dir + "/enriched.slf 60";
+    const Run ref_run = sh(reference);
     REQUIRE(ref_run.exit_code == 0);
     const nlohmann::json ref = nlohmann::json::parse(ref_run.out);
     CHECK(ref["perturbation_first"]["brightness"] == 60);
@@ -55,6 +56,33 @@ TEST_CASE("diagnose: teddy darkened at frames 60-89 makes orb lose track: the br
     REQUIRE(w);
     CHECK((*w)["lost_first"] == lost_first);
     CHECK((*w)["lost_last"] == lost_last);
+    // One window for the whole failure: 10 frames (--window) before the loss to 10 after the relocalised
+    // frame, with both events; the dark frames are not part of the baseline outside it.
+    const long first = lost_first - 10, last = lost_last + 1 + 10;
+    CHECK((*w)["first_frame"] == first);
+    CHECK((*w)["last_frame"] == last);
+    bool lost_event = false, relocalised_event = false;
+    for (const auto& e : (*w)["events"]) {
+        lost_event = lost_event || (e["kind"] == "tracking-lost" && e["frame"] == lost_first);
+        relocalised_event = relocalised_event || (e["kind"] == "relocalised" && e["frame"] == lost_last + 1);
+    }
+    CHECK(lost_event);
+    CHECK(relocalised_event);
+    const Run base_run = sh(reference + " --window " + std::to_string(first) + " " + std::to_string(last));
+    REQUIRE(base_run.exit_code == 0);
+    const nlohmann::json base = nlohmann::json::parse(base_run.out);
+    for (const auto& m : (*w)["metrics"]) {
+        const std::string name = m["metric"];
+        if (!base["metrics"].contains(name)) continue;
+        INFO(name);
+        CHECK(m["baseline_mean"].get<double>() ==
+              doctest::Approx(base["metrics"][name]["baseline_mean"].get<double>()).epsilon(1e-9));
+        CHECK(m["baseline_std"].get<double>() ==
+              doctest::Approx(base["metrics"][name]["baseline_std"].get<double>()).epsilon(1e-9));
+    }
+    CHECK(index_of((*w)["metrics"], "perturbed_brightness") == 0); // 0 on every baseline frame
+    for (const auto& m : (*w)["metrics"])
+        if (m["metric"] == "perturbed_brightness") CHECK(m["baseline_mean"].get<double>() == 0);
 
     // The prime suspect is the perturbation that began with the failure, and it heads the causes.
     REQUIRE(!(*w)["causes"].empty());

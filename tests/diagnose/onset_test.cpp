@@ -159,3 +159,64 @@ TEST_CASE("onset: the quantity each perturbation kind acts on") {
     CHECK(metric_acted_on("blur") == "sharpness");
     CHECK(metric_acted_on("dropout").empty());
 }
+
+TEST_CASE("windows: a failure's window spans its lost frames until tracking is back") {
+    // hand_made_run: lost on 10..15 (no pose), posed again from 16. Frames of interest: the loss at 10
+    // (score 50) and the recovery at 16 (score 10), 2 frames either side.
+    const RunData run = hand_made_run(true, true);
+    Config c;
+    c.window = 2;
+    const std::vector<FrameOfInterest> frames{{10, 0, {}, 50}, {16, 0, {}, 10}};
+    REQUIRE(lost_runs(run) == std::vector<std::pair<std::uint64_t, std::uint64_t>>{{10, 15}});
+    // 10 is lost: [10 - 2, 15 + 2] = [8, 17]; 16 is not: [14, 18]; they overlap: one window [8, 18]
+    // (without the lost run they would be [8, 12] and [14, 18], and frame 13 would be baseline).
+    const std::vector<Window> windows = make_windows(run, frames, c);
+    REQUIRE(windows.size() == 1);
+    const Window& w = windows[0];
+    CHECK(w.first == 8);
+    CHECK(w.last == 18);
+    CHECK(w.onset == 10);
+    CHECK(*w.lost_first == 10);
+    CHECK(*w.lost_last == 15);
+    // b: 7 on 0..9, 4 on 10..19. Baseline = the frames outside [8, 18]: 0..7 and 19, (8 x 7 + 4) / 9;
+    // during = 8..18: (2 x 7 + 9 x 4) / 11; before = the 2 frames before the window, 6 and 7: 7.
+    const MetricChange& b = change(w, "b");
+    CHECK(b.baseline_mean == doctest::Approx(60.0 / 9));
+    CHECK(b.during_mean == doctest::Approx(50.0 / 11));
+    CHECK(b.before_mean == doctest::Approx(7));
+    // The loss alone: its window still reaches 2 frames past the last lost frame.
+    const std::vector<Window> alone = make_windows(run, {{10, 0, {}, 50}}, c);
+    REQUIRE(alone.size() == 1);
+    CHECK(alone[0].first == 8);
+    CHECK(alone[0].last == 17);
+    // A frame of interest that is not lost keeps [f - 2, f + 2].
+    const std::vector<Window> posed = make_windows(run, {{16, 0, {}, 10}}, c);
+    REQUIRE(posed.size() == 1);
+    CHECK(posed[0].first == 14);
+    CHECK(posed[0].last == 18);
+}
+
+TEST_CASE("windows: lost to the end of the run, and several lost runs") {
+    RunData run;
+    // Posed 0..4, lost 5..6, posed 7..11, lost 12..14 (the end).
+    for (std::uint64_t f = 0; f < 15; ++f) {
+        FrameData d;
+        d.frame = f;
+        d.inputs["x"] = static_cast<double>(f);
+        if (f < 5 || (f >= 7 && f < 12)) d.est = std::array<double, 3>{0, 0, 0};
+        run.frames.push_back(d);
+    }
+    CHECK(lost_runs(run) == std::vector<std::pair<std::uint64_t, std::uint64_t>>{{5, 6}, {12, 14}});
+    Config c;
+    c.window = 1;
+    // 5 -> [4, 7]; 12 -> [11, 14] (clamped to the last frame): apart (7 + 1 < 11).
+    const std::vector<Window> windows = make_windows(run, {{5, 0, {}, 50}, {12, 0, {}, 60}}, c);
+    REQUIRE(windows.size() == 2);
+    CHECK(windows[0].first == 11); // ranked by score
+    CHECK(windows[0].last == 14);
+    CHECK(*windows[0].lost_first == 12);
+    CHECK(*windows[0].lost_last == 14);
+    CHECK(windows[1].first == 4);
+    CHECK(windows[1].last == 7);
+    CHECK(*windows[1].lost_last == 6);
+}

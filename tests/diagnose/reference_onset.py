@@ -5,8 +5,9 @@ and relocalised events, the frames with an estimated pose, the first frame of ea
 per input metric at the onset frame ONSET: the mean of the M frames before, the mean of the first K
 frames from it, spread = max(population std before, FLOOR x population std over the run), onset z and the
 first frame of [ONSET - M, ONSET + K - 1] from which every frame to ONSET + K - 1 lies more than THRESHOLD
-spreads from the mean before, on the side of the change. Python standard library only.
-usage: reference_onset.py STREAM ONSET [M K THRESHOLD FLOOR]"""
+spreads from the mean before, on the side of the change. With --window A B, also each metric's baseline:
+the mean and population std over the frames outside [A, B]. Python standard library only.
+usage: reference_onset.py STREAM ONSET [M K THRESHOLD FLOOR] [--window A B]"""
 import json
 import statistics
 import struct
@@ -35,6 +36,11 @@ def read(path):
 
 
 def main(argv):
+    window = None
+    if "--window" in argv:
+        at = argv.index("--window")
+        window = (int(argv[at + 1]), int(argv[at + 2]))
+        argv = argv[:at] + argv[at + 3 :]
     path, onset = argv[1], int(argv[2])
     m, k, threshold, floor = (int(argv[3]), int(argv[4]), float(argv[5]), float(argv[6])) if len(argv) > 3 else (10, 3, 3.0, 0.1)
     metrics, perturbed, events, posed = read(path)
@@ -61,6 +67,10 @@ def main(argv):
         out["metrics"][name] = {"before_mean": statistics.fmean(before), "after_mean": statistics.fmean(after),
                                 "spread": spread, "z": (statistics.fmean(after) - statistics.fmean(before)) / spread,
                                 "moved": moved}
+        if window:
+            outside = [v for f, v in x.items() if f < window[0] or f > window[1]]
+            out["metrics"][name]["baseline_mean"] = statistics.fmean(outside)
+            out["metrics"][name]["baseline_std"] = statistics.pstdev(outside)
     print(json.dumps(out, indent=1))
 
 
