@@ -5,8 +5,11 @@
 #include "helpers.hpp"
 #include "support.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <doctest/doctest.h>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace slamfuse;
@@ -92,4 +95,81 @@ TEST_CASE("orb rgbd: teddy darkened over frames 60-89 is lost at 60 and relocali
     MESSAGE("largest APE after the darkness: " << worst_after << " m over " << evaluated_after << " frames");
     CHECK(evaluated_after == after);
     CHECK(worst_after < 0.0252);
+}
+
+TEST_CASE(
+    "orb rgbd: a synthetic loop darkened before it closes relocalises against the keyframes of its start") {
+    // The generator's loop of radius R = 2 m at v = 1 m/s and 20 frames/s: 0.05 m a frame, phase
+    // phi = v t / R = 0.025 rad a frame, a lap in 2 pi / 0.025 = 251.3 frames. Frames 200-250 black (2.5 m
+    // in the dark); from frame 251 the camera is back at the start of the loop, where the map began.
+    const std::string& clean =
+        converted("synthetic --sensors rgbd --frames 280 --trajectory loop --size 2 --speed 1 --rate 20");
+    const std::string dir = temp_dir();
+    {
+        std::ofstream config(dir + "/dark.json");
+        config << R"({"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera"],
+                     "frames": {"ranges": [[200, 250]]},
+                     "perturb": [{"kind": "brightness", "delta": -255}]}]})";
+    }
+    const Run fuzz =
+        sh(bin("slam-fuzz") + " -c '" + dir + "/dark.json' < '" + clean + "' > '" + dir + "/dark.slam'");
+    REQUIRE_MESSAGE(fuzz.exit_code == 0, fuzz.err);
+    const std::string out = run_orb(dir + "/dark.slam", "--param mode=rgbd");
+    const RunOutput run = read_run_output(out);
+    CHECK(run.complete);
+
+    // One lost and one relocalised event: the pair, and nothing lost again after it.
+    const auto lost = frames_with(run, stream::EventKind::TrackingLost);
+    const auto relocalised = frames_with(run, stream::EventKind::Relocalised);
+    REQUIRE(lost.size() == 1);
+    CHECK(lost[0] == 200);
+    REQUIRE(relocalised.size() == 1);
+    const std::uint64_t back = relocalised[0];
+    CHECK(back >= 251);
+    CHECK(back <= 253);
+    for (std::uint64_t f = 0; f < 280; ++f) {
+        CAPTURE(f);
+        CHECK(run.poses.count(f) == (f < 200 || f >= back ? 1u : 0u));
+    }
+
+    // The place found: the keyframe the relocalised event names ("against keyframe K ..."), made at the
+    // frame of its "keyframe K: ..." event; on the circle, frames a and b lie 2 R sin(0.025 |a - b| / 2)
+    // apart (modulo the lap). It must be one of the keyframes of the loop's start, not of where the
+    // camera was lost (2.5 m back).
+    std::string message;
+    for (std::size_t i = 0; i < run.events.at(back).size(); ++i)
+        if (run.events.at(back)[i] == stream::EventKind::Relocalised) message = run.messages.at(back)[i];
+    INFO(message);
+    REQUIRE(message.rfind("against keyframe ", 0) == 0);
+    const std::string keyframe = message.substr(17, message.find(' ', 17) - 17);
+    long keyframe_frame = -1;
+    for (const auto& [frame, texts] : run.messages)
+        for (const std::string& text : texts)
+            if (text.rfind("keyframe " + keyframe + ":", 0) == 0) keyframe_frame = static_cast<long>(frame);
+    REQUIRE(keyframe_frame >= 0);
+    const double apart =
+        2 * 2.0 *
+        std::abs(std::sin(0.025 * static_cast<double>(static_cast<long>(back) - keyframe_frame) / 2));
+    MESSAGE("relocalised at frame " << back << " against keyframe " << keyframe << " (frame "
+                                    << keyframe_frame << "), " << apart << " m away by the trajectory");
+    CHECK(apart < 0.25);
+
+    // Accuracy against the exact ground truth with the first poses made to coincide (--align origin: the
+    // APE of a frame is its drift since the start). Undarkened, orb has drifted 0.12 m by frames 251-279,
+    // a lap's drift; relocalised onto the start's map it must carry at most half of that there (measured:
+    // 0.050 m, against 0.032 m over frames 0-20, the map it found again).
+    const std::string clean_out = run_orb(clean, "--param mode=rgbd");
+    evaluate(out, "--align origin --per-frame '" + dir + "/dark.csv'");
+    evaluate(clean_out, "--align origin --per-frame '" + dir + "/clean.csv'");
+    const auto worst = [](const std::map<std::uint64_t, double>& ape, std::uint64_t from, std::uint64_t to) {
+        double w = 0;
+        for (const auto& [frame, e] : ape)
+            if (frame >= from && frame <= to) w = std::max(w, e);
+        return w;
+    };
+    const auto dark_ape = per_frame_ape(dir + "/dark.csv"), clean_ape = per_frame_ape(dir + "/clean.csv");
+    const double after = worst(dark_ape, back, 279), clean_after = worst(clean_ape, back, 279);
+    MESSAGE("largest APE after relocalisation " << after << " m; undarkened " << clean_after << " m");
+    CHECK(clean_after > 0.08); // the lap's drift is there to be removed
+    CHECK(after < 0.5 * clean_after);
 }

@@ -6,6 +6,7 @@
 #include "support.hpp"
 
 #include "algorithms/camera/orb/frame.hpp"
+#include "algorithms/camera/orb/matching.hpp"
 #include "algorithms/camera/orb/places.hpp"
 
 #include <algorithm>
@@ -99,4 +100,68 @@ TEST_CASE("place recognition on teddy: a frame ranks the keyframe of its place f
     }
     CHECK(queries == 11);
     CHECK(first >= 10); // and first in all but one
+}
+
+TEST_CASE(
+    "match_by_nodes compares only rows under the same node, skips unusable rows, keeps the ratio test") {
+    // 32-byte descriptors that differ from zero in their first k bits: Hamming(a, b) = |k_a - k_b|.
+    const auto rows = [](std::vector<int> bits) {
+        cv::Mat m = cv::Mat::zeros(static_cast<int>(bits.size()), 32, CV_8U);
+        for (int r = 0; r < m.rows; ++r)
+            for (int b = 0; b < bits[static_cast<std::size_t>(r)]; ++b)
+                m.at<std::uint8_t>(r, b / 8) |= static_cast<std::uint8_t>(1 << (b % 8));
+        return m;
+    };
+    const cv::Mat query = rows({0, 40, 100});
+    const cv::Mat train = rows({2, 41, 45, 0, 120});
+    // Node 7: query 0, 1 against train 0, 1, 2; node 9: query 2 against train 4; train 3 (bits 0) is
+    // under node 8, which no query row shares, so query 0 never sees it.
+    const FeatureVector query_nodes{{7, {0, 1}}, {9, {2}}}, train_nodes{{7, {0, 1, 2}}, {8, {3}}, {9, {4}}};
+    std::vector<char> usable(5, 1);
+    // query 0: distances 2, 41, 45 to train 0, 1, 2: train 0 (2 <= 0.85 x 41). query 1: 38, 1, 5: train 1
+    // (1 <= 0.85 x 5). query 2: train 4 alone in its node, at 20 (no second: the distance limit alone).
+    auto m = match_by_nodes(query, query_nodes, train, train_nodes, usable, 60, 0.85);
+    std::sort(m.begin(), m.end(), [](const Match& a, const Match& b) { return a.keypoint < b.keypoint; });
+    REQUIRE(m.size() == 3);
+    CHECK(m[0].point == 0);
+    CHECK(m[0].keypoint == 0);
+    CHECK(m[1].point == 1);
+    CHECK(m[1].keypoint == 1);
+    CHECK(m[2].point == 4);
+    CHECK(m[2].keypoint == 2);
+    // Train 1 unusable: query 1 sees 38 (train 0) and 5 (train 2): 5 <= 0.85 x 38, train 2. Query 0 keeps
+    // train 0 (2 against 45).
+    usable[1] = 0;
+    m = match_by_nodes(query, query_nodes, train, train_nodes, usable, 60, 0.85);
+    std::sort(m.begin(), m.end(), [](const Match& a, const Match& b) { return a.keypoint < b.keypoint; });
+    REQUIRE(m.size() == 3);
+    CHECK(m[1].point == 2);
+    // A distance limit of 10 drops query 2's match (20).
+    CHECK(match_by_nodes(query, query_nodes, train, train_nodes, usable, 10, 0.85).size() == 2);
+}
+
+TEST_CASE("consistent_rotation keeps the matches of the three fullest 12-degree bins of angle change") {
+    // Train keypoints at 0 degrees; query angles give the change train - query (mod 360):
+    //   5 matches turned by 10 (bin 0), 3 by 100 (bin 8), 2 by 200 (bin 16), 1 by 300 (bin 25).
+    std::vector<cv::KeyPoint> train, query;
+    std::vector<Match> matches;
+    for (const float turn : {10.f, 10.f, 10.f, 10.f, 10.f, 100.f, 100.f, 100.f, 200.f, 200.f, 300.f}) {
+        const int i = static_cast<int>(train.size());
+        train.emplace_back(cv::Point2f(0, 0), 31.f, 0.f);
+        query.emplace_back(cv::Point2f(0, 0), 31.f, 360.f - turn);
+        matches.push_back({i, i});
+    }
+    const std::vector<Match> kept = consistent_rotation(matches, train, query);
+    REQUIRE(kept.size() == 10); // all but the one turned by 300
+    for (const Match& m : kept)
+        CHECK(m.point != 10);
+    // A bin under a tenth of the fullest is dropped even among the three: 30 matches at 10 degrees, 2 at 100.
+    std::vector<Match> many;
+    std::vector<cv::KeyPoint> t2, q2;
+    for (int i = 0; i < 32; ++i) {
+        t2.emplace_back(cv::Point2f(0, 0), 31.f, 0.f);
+        q2.emplace_back(cv::Point2f(0, 0), 31.f, i < 30 ? 350.f : 260.f);
+        many.push_back({i, i});
+    }
+    CHECK(consistent_rotation(many, t2, q2).size() == 30);
 }

@@ -23,8 +23,11 @@ RunOutput read_run_output(const std::string& path) {
             }
             if (rec->type() == stream::RecordType::EstimatedPose && estimates.count(rec->header.sensor_id))
                 out.poses[rec->header.frame_id] = stream::decode<stream::PoseRecord>(*rec).pose;
-            if (rec->type() == stream::RecordType::Event)
-                out.events[rec->header.frame_id].push_back(stream::decode<stream::Event>(*rec).kind);
+            if (rec->type() == stream::RecordType::Event) {
+                const stream::Event e = stream::decode<stream::Event>(*rec);
+                out.events[rec->header.frame_id].push_back(e.kind);
+                out.messages[rec->header.frame_id].push_back(e.message);
+            }
         }
         out.complete = reader.complete();
     } catch (...) {

@@ -12,7 +12,8 @@ namespace slamfuse::test {
 struct RunOutput {
     std::map<std::uint64_t, stream::Pose> poses; // estimates (of Estimate sensors) by frame
     std::map<std::uint64_t, std::vector<stream::EventKind>> events;
-    bool complete = false; // the stream ended with its end record
+    std::map<std::uint64_t, std::vector<std::string>> messages; // each event's message, as in `events`
+    bool complete = false;                                      // the stream ended with its end record
 };
 
 /// Reads a slam-run output file (throws on a missing or corrupt file).

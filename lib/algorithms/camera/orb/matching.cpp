@@ -1,8 +1,10 @@
 #include "algorithms/camera/orb/matching.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <opencv2/core/hal/hal.hpp>
 
 namespace slamfuse::algorithms::orb {
 
@@ -85,6 +87,79 @@ std::vector<Match> match_brute_force(const cv::Mat& query, const cv::Mat& train,
     std::vector<Match> unique = unique_keypoints(matches, distance, static_cast<std::size_t>(train.rows));
     for (Match& m : unique)
         std::swap(m.point, m.keypoint); // back to (train, query)
+    return unique;
+}
+
+std::vector<Match> consistent_rotation(const std::vector<Match>& matches,
+                                       const std::vector<cv::KeyPoint>& train,
+                                       const std::vector<cv::KeyPoint>& query) {
+    constexpr int kBins = 30;
+    std::vector<int> bin(matches.size());
+    std::array<int, kBins> count{};
+    for (std::size_t i = 0; i < matches.size(); ++i) {
+        float turn = train[static_cast<std::size_t>(matches[i].point)].angle -
+                     query[static_cast<std::size_t>(matches[i].keypoint)].angle;
+        if (turn < 0) turn += 360;
+        bin[i] = std::min(kBins - 1, static_cast<int>(turn * kBins / 360));
+        ++count[static_cast<std::size_t>(bin[i])];
+    }
+    // The three fullest bins (ORB-SLAM's ComputeThreeMaxima): ranked by count, then by bin.
+    std::array<int, kBins> order{};
+    for (int b = 0; b < kBins; ++b)
+        order[static_cast<std::size_t>(b)] = b;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return count[static_cast<std::size_t>(a)] > count[static_cast<std::size_t>(b)];
+    });
+    std::array<bool, kBins> keep{};
+    const int fullest = count[static_cast<std::size_t>(order[0])];
+    for (int k = 0; k < 3; ++k) {
+        const int b = order[static_cast<std::size_t>(k)];
+        keep[static_cast<std::size_t>(b)] =
+            count[static_cast<std::size_t>(b)] > 0 && 10 * count[static_cast<std::size_t>(b)] >= fullest;
+    }
+    std::vector<Match> out;
+    for (std::size_t i = 0; i < matches.size(); ++i)
+        if (keep[static_cast<std::size_t>(bin[i])]) out.push_back(matches[i]);
+    return out;
+}
+
+std::vector<Match> match_by_nodes(const cv::Mat& query, const FeatureVector& query_nodes,
+                                  const cv::Mat& train, const FeatureVector& train_nodes,
+                                  const std::vector<char>& usable, int max_distance, double ratio) {
+    constexpr int kBits = 256;  // more than any Hamming distance of two 32-byte descriptors
+    std::vector<Match> matches; // (query row, train row) until unique_keypoints has kept each train row once
+    std::vector<int> distance;
+    auto q = query_nodes.begin();
+    auto t = train_nodes.begin();
+    while (q != query_nodes.end() && t != train_nodes.end()) {
+        if (q->first < t->first) {
+            ++q;
+            continue;
+        }
+        if (t->first < q->first) {
+            ++t;
+            continue;
+        }
+        for (const int row : q->second) {
+            int best = kBits, second = kBits, best_t = -1;
+            for (const int tr : t->second) {
+                if (!usable[static_cast<std::size_t>(tr)]) continue;
+                const int d = cv::hal::normHamming(query.ptr<std::uint8_t>(row), train.ptr<std::uint8_t>(tr),
+                                                   query.cols);
+                if (d < best)
+                    second = best, best = d, best_t = tr;
+                else if (d < second)
+                    second = d;
+            }
+            if (best_t < 0 || best > max_distance || best > ratio * second) continue;
+            matches.push_back({row, best_t});
+            distance.push_back(best);
+        }
+        ++q, ++t;
+    }
+    std::vector<Match> unique = unique_keypoints(matches, distance, static_cast<std::size_t>(train.rows));
+    for (Match& m : unique)
+        std::swap(m.point, m.keypoint); // to (train, query)
     return unique;
 }
 

@@ -176,10 +176,11 @@ TrackResult Odometry::relocalise(Frame& frame) {
     for (const Keyframe& kf : map_.keyframes)
         keyframes.push_back(kf.descriptors);
     places_.update(keyframes);
-    const std::vector<Place> places = places_.query(frame.descriptors, config_.reloc_candidates);
+    FeatureVector features;
+    const std::vector<Place> places = places_.query(frame.descriptors, config_.reloc_candidates, &features);
     for (const Place& place : places) {
         if (place.score < 0.75 * places.front().score) break; // as ORB-SLAM: only those near the best
-        const auto found = pose_against_keyframe(frame, place.keyframe);
+        const auto found = pose_against_keyframe(frame, features, place.keyframe);
         if (!found) continue;
         state_ = State::Tracking;
         T_last_ = found->first.T_cw; // and so no velocity
@@ -188,46 +189,56 @@ TrackResult Odometry::relocalise(Frame& frame) {
             event(stream::EventKind::Relocalised, "against keyframe " + std::to_string(place.keyframe) +
                                                       " (place score " + std::to_string(place.score) + "), " +
                                                       std::to_string(found->first.inliers) + " inliers"));
-        return accept(frame, found->first.T_cw, found->second, std::move(r));
+        // Always a keyframe: the local map tracked next is the newest keyframes, and without this one
+        // they could all lie at the place where tracking was lost, not at the place found.
+        return accept(frame, found->first.T_cw, found->second, std::move(r), true);
     }
     return lose("relocalisation failed");
 }
 
 std::optional<std::pair<PoseEstimate, std::vector<std::pair<int, int>>>>
-Odometry::pose_against_keyframe(const Frame& frame, int keyframe) const {
+Odometry::pose_against_keyframe(const Frame& frame, const FeatureVector& features, int keyframe) const {
     const Keyframe& kf = map_.keyframes[static_cast<std::size_t>(keyframe)];
-    cv::Mat train;
-    std::vector<int> point;
+    // The keyframe's keypoints with a map point, matched to the frame's under the same vocabulary node.
+    std::vector<char> mapped(kf.point.size(), 0);
     for (std::size_t i = 0; i < kf.point.size(); ++i)
-        if (kf.point[i] >= 0 && !map_.points[static_cast<std::size_t>(kf.point[i])].bad) {
-            train.push_back(kf.descriptors.row(static_cast<int>(i)));
-            point.push_back(kf.point[i]);
-        }
+        mapped[i] = kf.point[i] >= 0 && !map_.points[static_cast<std::size_t>(kf.point[i])].bad;
     std::vector<Match> matches =
-        match_brute_force(frame.descriptors, train, config_.match_distance, config_.match_ratio);
+        match_by_nodes(frame.descriptors, features, kf.descriptors, places_.features(keyframe), mapped,
+                       config_.match_distance, config_.match_ratio);
+    matches = consistent_rotation(matches, kf.keypoints, frame.keypoints);
     // A candidate needs 15 matches to be tried and then only a few RANSAC inliers (10), as in ORB-SLAM:
     // the descriptor matches of a frame seen from elsewhere are few and mostly wrong; the passes by
     // projection below gather the matches, and reloc_inliers decides.
     constexpr int kCandidateMatches = 15, kCandidateInliers = 10;
     if (static_cast<int>(matches.size()) < kCandidateMatches) return std::nullopt;
     for (Match& m : matches)
-        m.point = point[static_cast<std::size_t>(m.point)];
+        m.point = kf.point[static_cast<std::size_t>(m.point)];
     const Correspondences c = gather(map_, frame, matches, sigma_);
     auto e = estimate_pose(c.world, c.pixel, c.sigma, camera_, config_.ransac_px, kCandidateInliers);
     if (!e) return std::nullopt;
-    // More matches by projection from that pose, twice (the second from the better pose, at half the
-    // radius): the points of the keyframes around the candidate.
+    // More matches by projection from that pose, as ORB-SLAM's two searches: a coarse one (radius
+    // search_radius, Hamming distance up to 100) repeated from each better pose while it gains inliers
+    // (at most 3 times), then a fine one (half the radius, distance 64) kept if it gains; against the
+    // points of the keyframes around the candidate.
     const int last =
         std::min(static_cast<int>(map_.keyframes.size()) - 1, keyframe + config_.local_keyframes / 2);
     const std::vector<int> local = map_.local_points(config_.local_keyframes, last);
     std::vector<std::pair<int, int>> inliers;
-    for (const double radius : {config_.search_radius, config_.search_radius / 2}) {
+    constexpr int kCoarsePasses = 3, kCoarseDistance = 100, kFineDistance = 64;
+    for (int pass = 0; pass <= kCoarsePasses; ++pass) {
+        const bool fine = pass == kCoarsePasses;
         const std::vector<Match> more =
-            match_by_projection(map_, local, frame, camera_, e->T_cw, radius, config_.match_distance, sigma_);
+            match_by_projection(map_, local, frame, camera_, e->T_cw, config_.search_radius / (fine ? 2 : 1),
+                                fine ? kFineDistance : kCoarseDistance, sigma_);
         const Correspondences c2 = gather(map_, frame, more, sigma_);
         auto e2 = estimate_pose(c2.world, c2.pixel, c2.sigma, camera_, config_.ransac_px, kCandidateInliers,
                                 e->T_cw);
-        if (!e2 || e2->inliers < static_cast<int>(inliers.size())) break;
+        if (!e2 || e2->inliers <= static_cast<int>(inliers.size())) {
+            if (fine || inliers.empty()) break;
+            pass = kCoarsePasses - 1; // the coarse search gains no more: the fine one
+            continue;
+        }
         inliers = inlier_pairs(more, e2->inlier);
         e = std::move(e2);
     }
@@ -236,13 +247,15 @@ Odometry::pose_against_keyframe(const Frame& frame, int keyframe) const {
 }
 
 TrackResult Odometry::accept(Frame& frame, const Eigen::Isometry3d& T_cw,
-                             const std::vector<std::pair<int, int>>& inliers, TrackResult result) {
+                             const std::vector<std::pair<int, int>>& inliers, TrackResult result,
+                             bool keyframe) {
     velocity_ = T_cw * T_last_.inverse();
     T_last_ = T_cw;
     ++since_keyframe_;
     const int reference = map_.keyframes.back().tracked();
     const int tracked = static_cast<int>(inliers.size());
-    if (tracked < config_.keyframe_ratio * reference || since_keyframe_ >= config_.keyframe_interval)
+    if (keyframe || tracked < config_.keyframe_ratio * reference ||
+        since_keyframe_ >= config_.keyframe_interval)
         add_keyframe(frame, T_cw, inliers, result);
     result.T_wc = T_last_.inverse();
     return result;

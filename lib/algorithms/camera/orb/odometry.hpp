@@ -37,13 +37,16 @@ class Odometry {
     TrackResult initialise_mono(Frame& frame);
     TrackResult track_local(Frame& frame);
     TrackResult relocalise(Frame& frame);
-    /// The frame's pose against one keyframe's map points: descriptor matches (ratio test), PnP + RANSAC,
+    /// The frame's pose against one keyframe's map points: descriptor matches under the same vocabulary
+    /// node (`features`: the frame's direct index; ratio test), PnP + RANSAC,
     /// then matches by projection from that pose and PnP again; with its inlier (point, keypoint) pairs.
     std::optional<std::pair<PoseEstimate, std::vector<std::pair<int, int>>>>
-    pose_against_keyframe(const Frame& frame, int keyframe) const;
-    /// Accepts T_cw for the frame with its inlier (point, keypoint) matches; may add a keyframe.
+    pose_against_keyframe(const Frame& frame, const FeatureVector& features, int keyframe) const;
+    /// Accepts T_cw for the frame with its inlier (point, keypoint) matches; adds a keyframe when
+    /// `keyframe` is set or the keyframe rule says so.
     TrackResult accept(Frame& frame, const Eigen::Isometry3d& T_cw,
-                       const std::vector<std::pair<int, int>>& inliers, TrackResult result);
+                       const std::vector<std::pair<int, int>>& inliers, TrackResult result,
+                       bool keyframe = false);
     void add_keyframe(Frame& frame, const Eigen::Isometry3d& T_cw,
                       const std::vector<std::pair<int, int>>& inliers, TrackResult& result);
     TrackResult lose(const std::string& why);

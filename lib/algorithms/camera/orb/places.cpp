@@ -11,6 +11,7 @@ void PlaceDatabase::update(const std::vector<cv::Mat>& keyframes) {
         vocabulary_ = Vocabulary::train(keyframes, settings_);
         trained_on_ = n;
         vectors_.clear();
+        features_.clear();
         inverted_.assign(static_cast<std::size_t>(vocabulary_.words()), {});
     }
     for (int k = size(); k < n; ++k)
@@ -19,15 +20,16 @@ void PlaceDatabase::update(const std::vector<cv::Mat>& keyframes) {
 
 void PlaceDatabase::index(const cv::Mat& descriptors) {
     const int k = size();
-    vectors_.push_back(vocabulary_.transform(descriptors));
+    features_.emplace_back();
+    vectors_.push_back(vocabulary_.transform(descriptors, &features_.back()));
     for (const auto& [word, weight] : vectors_.back())
         inverted_[static_cast<std::size_t>(word)].emplace_back(k, weight);
 }
 
-std::vector<Place> PlaceDatabase::query(const cv::Mat& descriptors, int n) const {
+std::vector<Place> PlaceDatabase::query(const cv::Mat& descriptors, int n, FeatureVector* features) const {
     // The score sum_w min(q_w, d_w), accumulated word by word over the keyframes that hold each word.
     std::vector<double> score(vectors_.size(), 0.0);
-    for (const auto& [word, weight] : vocabulary_.transform(descriptors))
+    for (const auto& [word, weight] : vocabulary_.transform(descriptors, features))
         for (const auto& [k, w] : inverted_[static_cast<std::size_t>(word)])
             score[static_cast<std::size_t>(k)] += std::min(weight, w);
     std::vector<Place> places;

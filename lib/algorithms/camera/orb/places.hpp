@@ -26,9 +26,14 @@ class PlaceDatabase {
     /// not read again unless the vocabulary is trained anew).
     void update(const std::vector<cv::Mat>& keyframes);
     /// The `n` keyframes of highest score against `descriptors`, best first; only those sharing a word.
-    std::vector<Place> query(const cv::Mat& descriptors, int n) const;
+    /// `features`, when given, gets the descriptors' direct index (for match_by_nodes).
+    std::vector<Place> query(const cv::Mat& descriptors, int n, FeatureVector* features = nullptr) const;
     int size() const { return static_cast<int>(vectors_.size()); }
     const Vocabulary& vocabulary() const { return vocabulary_; }
+    /// A keyframe's direct index (its descriptor rows by vocabulary node).
+    const FeatureVector& features(int keyframe) const {
+        return features_[static_cast<std::size_t>(keyframe)];
+    }
 
   private:
     void index(const cv::Mat& descriptors);
@@ -36,6 +41,7 @@ class PlaceDatabase {
     Vocabulary vocabulary_;
     int trained_on_ = 0;
     std::vector<BowVector> vectors_;
+    std::vector<FeatureVector> features_;
     std::vector<std::vector<std::pair<int, double>>> inverted_; // word -> (keyframe, weight)
 };
 

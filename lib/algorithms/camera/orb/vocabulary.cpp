@@ -77,6 +77,7 @@ void majorities(const std::vector<Descriptor>& members, const std::vector<int>& 
 
 Vocabulary Vocabulary::train(const std::vector<cv::Mat>& documents, const VocabularySettings& settings) {
     Vocabulary v;
+    v.direct_level_ = settings.direct_level;
     std::size_t total = 0;
     for (const cv::Mat& d : documents)
         total += static_cast<std::size_t>(d.rows);
@@ -141,9 +142,10 @@ void Vocabulary::split(int node, std::vector<const std::uint8_t*> members, int l
         if (!g.empty()) split(child++, std::move(g), level + 1, s);
 }
 
-int Vocabulary::word(const std::uint8_t* descriptor) const {
-    int node = 0;
+int Vocabulary::descend(const std::uint8_t* descriptor, int* at_level) const {
+    int node = 0, level = 0;
     while (nodes_[static_cast<std::size_t>(node)].word < 0) {
+        if (level++ == direct_level_ && at_level) *at_level = node;
         const Node& n = nodes_[static_cast<std::size_t>(node)];
         int best = std::numeric_limits<int>::max();
         for (int c = n.first_child; c < n.first_child + n.children; ++c)
@@ -151,14 +153,23 @@ int Vocabulary::word(const std::uint8_t* descriptor) const {
                 h < best)
                 best = h, node = c;
     }
+    if (level <= direct_level_ && at_level) *at_level = node; // a leaf at or above the level
     return nodes_[static_cast<std::size_t>(node)].word;
 }
 
-BowVector Vocabulary::transform(const cv::Mat& descriptors) const {
+int Vocabulary::word(const std::uint8_t* descriptor) const {
+    return descend(descriptor, nullptr);
+}
+
+BowVector Vocabulary::transform(const cv::Mat& descriptors, FeatureVector* features) const {
     BowVector v;
+    if (features) features->clear();
     if (empty() || descriptors.rows == 0) return v;
-    for (int r = 0; r < descriptors.rows; ++r)
-        v[word(descriptors.ptr<std::uint8_t>(r))] += 1;
+    for (int r = 0; r < descriptors.rows; ++r) {
+        int node = 0;
+        v[descend(descriptors.ptr<std::uint8_t>(r), &node)] += 1;
+        if (features) (*features)[node].push_back(r);
+    }
     double sum = 0;
     for (auto it = v.begin(); it != v.end();) {
         it->second *= idf_[static_cast<std::size_t>(it->first)] / descriptors.rows;
