@@ -45,39 +45,51 @@ std::map<std::uint64_t, double> per_frame_ape(const std::string& csv) {
     return ape;
 }
 
+/// `clean` with its camera frames [first, last] darkened by `delta` (slam-fuzz's native config), through
+/// orb in RGB-D mode, in `dir`; the path of slam-run's output.
+std::string run_darkened(const std::string& dir, const std::string& clean, int first, int last, int delta) {
+    {
+        std::ofstream config(dir + "/dark.json");
+        config << R"({"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera"], "frames": {"ranges": [[)"
+               << first << ", " << last << R"(]]}, "perturb": [{"kind": "brightness", "delta": )" << delta
+               << "}]}]}";
+    }
+    const Run fuzz =
+        sh(bin("slam-fuzz") + " -c '" + dir + "/dark.json' < '" + clean + "' > '" + dir + "/dark.slam'");
+    REQUIRE_MESSAGE(fuzz.exit_code == 0, fuzz.err);
+    return run_orb(dir + "/dark.slam", "--param mode=rgbd");
+}
+
+/// The one tracking-lost event (at `lost_at`) and the one relocalised event after it: its frame.
+std::uint64_t lost_once_then_relocalised(const RunOutput& run, std::uint64_t lost_at) {
+    const auto lost = frames_with(run, stream::EventKind::TrackingLost);
+    const auto relocalised = frames_with(run, stream::EventKind::Relocalised);
+    REQUIRE(lost.size() == 1);
+    CHECK(lost[0] == lost_at);
+    REQUIRE(relocalised.size() == 1);
+    return relocalised[0];
+}
+
 } // namespace
 
 TEST_CASE("orb rgbd: teddy darkened over frames 60-89 is lost at 60 and relocalised from 90 on") {
     const std::string dir = temp_dir();
-    {
-        std::ofstream config(dir + "/dark.json");
-        config << R"({"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera"],
-                     "frames": {"ranges": [[60, 89]]},
-                     "perturb": [{"kind": "brightness", "delta": -250}]}]})";
-    }
     const std::string& clean = converted("tum '" + data_dir("tum/rgbd_dataset_freiburg3_teddy") + "'");
-    const Run fuzz =
-        sh(bin("slam-fuzz") + " -c '" + dir + "/dark.json' < '" + clean + "' > '" + dir + "/dark.slam'");
-    REQUIRE_MESSAGE(fuzz.exit_code == 0, fuzz.err);
-    const std::string out = run_orb(dir + "/dark.slam", "--param mode=rgbd");
+    const std::string out = run_darkened(dir, clean, 60, 89, -250);
     const RunOutput run = read_run_output(out);
     CHECK(run.complete);
 
     // Lost once, at the first dark frame; relocalised once, within the first frames after the darkness.
-    const auto lost = frames_with(run, stream::EventKind::TrackingLost);
-    const auto relocalised = frames_with(run, stream::EventKind::Relocalised);
-    REQUIRE(lost.size() == 1);
-    CHECK(lost[0] == 60);
-    REQUIRE(relocalised.size() == 1);
-    CHECK(relocalised[0] >= 90);
-    CHECK(relocalised[0] <= 92);
-    // Poses: frames 0-59 and, after the darkness, every one of frames relocalised[0]..156.
+    const std::uint64_t back = lost_once_then_relocalised(run, 60);
+    CHECK(back >= 90);
+    CHECK(back <= 92);
+    // Poses: frames 0-59 and, after the darkness, every one of frames back..156.
     int before = 0, dark = 0, after = 0;
     for (const auto& [frame, pose] : run.poses)
         (frame < 60 ? before : frame < 90 ? dark : after) += 1;
     CHECK(before == 60);
     CHECK(dark == 0);
-    CHECK(after == static_cast<int>(157 - relocalised[0]));
+    CHECK(after == static_cast<int>(157 - back));
 
     // Accuracy against the TUM ground truth, SE(3) alignment over every posed frame. Undarkened, orb
     // tracks the slice at 5.7 mm ATE with a largest APE of 12.6 mm (measured before relocalisation was
@@ -105,26 +117,12 @@ TEST_CASE(
     const std::string& clean =
         converted("synthetic --sensors rgbd --frames 280 --trajectory loop --size 2 --speed 1 --rate 20");
     const std::string dir = temp_dir();
-    {
-        std::ofstream config(dir + "/dark.json");
-        config << R"({"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera"],
-                     "frames": {"ranges": [[200, 250]]},
-                     "perturb": [{"kind": "brightness", "delta": -255}]}]})";
-    }
-    const Run fuzz =
-        sh(bin("slam-fuzz") + " -c '" + dir + "/dark.json' < '" + clean + "' > '" + dir + "/dark.slam'");
-    REQUIRE_MESSAGE(fuzz.exit_code == 0, fuzz.err);
-    const std::string out = run_orb(dir + "/dark.slam", "--param mode=rgbd");
+    const std::string out = run_darkened(dir, clean, 200, 250, -255);
     const RunOutput run = read_run_output(out);
     CHECK(run.complete);
 
     // One lost and one relocalised event: the pair, and nothing lost again after it.
-    const auto lost = frames_with(run, stream::EventKind::TrackingLost);
-    const auto relocalised = frames_with(run, stream::EventKind::Relocalised);
-    REQUIRE(lost.size() == 1);
-    CHECK(lost[0] == 200);
-    REQUIRE(relocalised.size() == 1);
-    const std::uint64_t back = relocalised[0];
+    const std::uint64_t back = lost_once_then_relocalised(run, 200);
     CHECK(back >= 251);
     CHECK(back <= 253);
     for (std::uint64_t f = 0; f < 280; ++f) {
