@@ -80,6 +80,7 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   check "  a complete stream, a pose and a timing record for each of the 40 frames" complete "$dir/$name.kitti.slf" 40
   check "  ATE after SE(3) within its bound" ate "$dir/$name.kitti.slf" se3 "$(bound "$name" kitti_se3)" --associate nearest --max-dt 0.03
   check "  ATE unaligned within its bound" ate "$dir/$name.kitti.slf" none "$(bound "$name" kitti_none)" --associate nearest --max-dt 0.03
+  check "  slam-eval reports the transport to the container and back" bash -c "'$bin/slam-eval' --json -i '$dir/$name.kitti.slf' 2> /dev/null | python3 -c 'import json, sys; t = json.load(sys.stdin)[\"timing\"][\"transport_ms\"]; print(\"  transport ms/frame: median\", t[\"median\"]); sys.exit(0 if t[\"median\"] > 0 else 1)'"
   check "  its container is removed" no_leftover
   "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames 100 --beams "$beams" $fov \
     --seed 3 -o "$dir/synth$beams.slf"

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -71,7 +72,6 @@ class KissIcpAdapter final : public algorithm::Algorithm {
         if (sensors.size() != 1)
             throw std::invalid_argument("kiss-icp takes exactly one LiDAR; the stream describes " +
                                         std::to_string(sensors.size()));
-        if (config_.kitti == Kitti::Auto) config_.kitti = Kitti::Off; // not told the source: not KITTI
         T_body_lidar_ = stream::to_isometry(sensors.begin()->second.T_body_sensor);
         pipeline_ = std::make_unique<kiss_icp::pipeline::KissICP>(config_.kiss);
     }
@@ -82,31 +82,29 @@ class KissIcpAdapter final : public algorithm::Algorithm {
         std::vector<double> stream_times, times;
         points.reserve(cloud.points.size());
         stream_times.reserve(cloud.points.size());
-        bool has_times = false;
+        // The stream's per-point times (s from the stamp); all equal (all 0: the stream has none): unused.
+        double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
         for (const stream::Point& p : cloud.points) {
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
             Eigen::Vector3d point(p.x, p.y, p.z);
             if (config_.kitti != Kitti::Off) point = correct_kitti(point);
             points.push_back(point);
             stream_times.push_back(p.time);
-            has_times = has_times || p.time != 0.0f;
+            t_min = std::min<double>(t_min, p.time), t_max = std::max<double>(t_max, p.time);
         }
         if (config_.kitti == Kitti::Raw) {
             times.reserve(points.size());
             for (const Eigen::Vector3d& p : points)
                 times.push_back(0.5 * (-std::atan2(p.y(), p.x()) / M_PI + 1.0));
-        } else if (config_.kitti == Kitti::Off && has_times) {
-            times = stream_times;
+        } else if (config_.kitti == Kitti::Off && t_max > t_min) {
+            times = std::move(stream_times);
         }
         pipeline_->RegisterFrame(points, times);
         Sophus::SE3d T_wl = pipeline_->pose();
         const bool deskewed = config_.kiss.deskew && !times.empty();
-        if (deskewed && config_.pose_time == PoseTime::Stamp) {
-            const auto [lo, hi] = std::minmax_element(stream_times.begin(), stream_times.end());
-            if (*hi > *lo) {
-                const double s_stamp = (0.0 - *lo) / (*hi - *lo);
-                T_wl = T_wl * Sophus::SE3d::exp((s_stamp - 1.0) * pipeline_->delta().log());
-            }
+        if (deskewed && config_.pose_time == PoseTime::Stamp && t_max > t_min) {
+            const double s_stamp = (0.0 - t_min) / (t_max - t_min);
+            T_wl = T_wl * Sophus::SE3d::exp((s_stamp - 1.0) * pipeline_->delta().log());
         }
         Eigen::Isometry3d T(T_wl.matrix());
         return {stream::to_pose(stream::body_motion(T_body_lidar_, T)), {}};
