@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The seed LiDAR systems themselves (in their images, through slam-run --image) beside their built-in
-# counterparts, in one run on this machine: kiss vs KISS-ICP, loam vs F-LOAM.
+# counterparts, in one run on this machine: kiss vs KISS-ICP, loam vs F-LOAM and vs A-LOAM (loam runs once).
 # 1. The 40-frame KITTI raw slice, REPEATS times (default 3): ATE after SE(3) and unaligned (nearest
 #    association within 30 ms: the Velodyne stamps trail the OXTS ones by ~18 ms), per-frame compute
 #    (median, p95: slam-run's timing records, the algorithm's own processing alone), peak memory (of the
@@ -11,13 +11,15 @@
 # Speed is a ratio in the same run: built-in median compute / upstream median compute (below 1: the
 # built-in is faster). Both run on the same 2 cores (the container is not pinned; neither is slam-run).
 # Usage: scripts/bench-upstream.sh BUILD_DIR -> bench/results/upstream.json and tables on stdout.
-# Needs the images (make image-kiss-icp image-floam). SYNTH_FRAMES shortens the corridors for a quick check.
+# Needs the images (make image-kiss-icp image-floam image-aloam). SYNTH_FRAMES shortens the corridors for a
+# quick check.
 . "$(dirname "$0")/bench-common.sh"
 DOCKER_HOST=$("$root/scripts/docker/host.sh" "$build/docker")
 export DOCKER_HOST
 repeats=${REPEATS:-3}
 frames=${SYNTH_FRAMES:-1000}
-pairs=("kiss kiss-icp" "loam floam")
+pairs=("kiss kiss-icp" "loam floam" "loam aloam")
+algorithms=$(printf '%s\n' "${pairs[@]}" | tr ' ' '\n' | awk '!seen[$0]++')
 "$bin/slam-convert" kitti --no-images "$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync" -o "$tmp/kitti.slf"
 "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames "$frames" --beams 64 \
   --fov-up 2 --fov-down -24.8 --quiet -o "$tmp/hdl64.slf"
@@ -28,21 +30,19 @@ run() { # run ALGORITHM INPUT OUTPUT: a built-in, or an image of that name
   docker image inspect "slamfuse/$1" > /dev/null 2>&1 && image=(--image "slamfuse/$1")
   "$bin/slam-run" "$1" "${image[@]}" --quiet < "$2" > "$3"
 }
-for pair in "${pairs[@]}"; do
-  for algorithm in $pair; do
-    for r in $(seq 1 "$repeats"); do
-      echo "bench-upstream: $algorithm on KITTI, repeat $r of $repeats" >&2
-      run "$algorithm" "$tmp/kitti.slf" "$tmp/kitti.$algorithm.$r.slf"
-      for align in se3 none; do
-        "$bin/slam-eval" --json --associate nearest --max-dt 0.03 --align "$align" -i "$tmp/kitti.$algorithm.$r.slf" \
-          > "$tmp/kitti.$algorithm.$r.$align.json"
-      done
+for algorithm in $algorithms; do
+  for r in $(seq 1 "$repeats"); do
+    echo "bench-upstream: $algorithm on KITTI, repeat $r of $repeats" >&2
+    run "$algorithm" "$tmp/kitti.slf" "$tmp/kitti.$algorithm.$r.slf"
+    for align in se3 none; do
+      "$bin/slam-eval" --json --associate nearest --max-dt 0.03 --align "$align" -i "$tmp/kitti.$algorithm.$r.slf" \
+        > "$tmp/kitti.$algorithm.$r.$align.json"
     done
-    for seq in hdl64 vlp16; do
-      echo "bench-upstream: $algorithm on the $seq corridor ($frames frames)" >&2
-      run "$algorithm" "$tmp/$seq.slf" "$tmp/$seq.$algorithm.slf"
-      "$bin/slam-eval" --json --kitti --align se3 -i "$tmp/$seq.$algorithm.slf" > "$tmp/$seq.$algorithm.json" || true
-    done
+  done
+  for seq in hdl64 vlp16; do
+    echo "bench-upstream: $algorithm on the $seq corridor ($frames frames)" >&2
+    run "$algorithm" "$tmp/$seq.slf" "$tmp/$seq.$algorithm.slf"
+    "$bin/slam-eval" --json --kitti --align se3 -i "$tmp/$seq.$algorithm.slf" > "$tmp/$seq.$algorithm.json" || true
   done
 done
 
@@ -67,25 +67,24 @@ def spread(values):
         return None
     return {"median": statistics.median(values), "min": min(values), "max": max(values), "n": len(values)}
 kitti, synthetic = {}, {}
-for pair in pairs:
-    for a in pair.split():
-        runs = [(load(f"kitti.{a}.{r}.se3.json"), load(f"kitti.{a}.{r}.none.json")) for r in range(1, repeats + 1)]
-        kitti[a] = {
-            "frames": get(runs[0][0], "pairs"),
-            "ate_se3_m": spread([get(s, "ape", "trans", "rmse") for s, _ in runs]),
-            "ate_unaligned_m": spread([get(n, "ape", "trans", "rmse") for _, n in runs]),
-            "compute_ms_median": spread([get(s, "timing", "compute_ms", "median") for s, _ in runs]),
-            "compute_ms_p95": spread([get(s, "timing", "compute_ms", "p95") for s, _ in runs]),
-            "peak_rss_mb": spread([get(s, "memory", "peak_rss_mb") for s, _ in runs]),
-            "transport_ms_median": spread([get(s, "timing", "transport_ms", "median") for s, _ in runs]),
-        }
-        for seq in ["hdl64", "vlp16"]:
-            j = load(f"{seq}.{a}.json")
-            synthetic.setdefault(seq, {})[a] = {
-                "frames": get(j, "pairs"), "ate_se3_m": get(j, "ape", "trans", "rmse"),
-                "t_err_pct": get(j, "kitti", "t_err_pct"), "r_err_deg_per_100m": get(j, "kitti", "r_err_deg_per_100m"),
-                "compute_ms_median": get(j, "timing", "compute_ms", "median"),
-                "compute_ms_p95": get(j, "timing", "compute_ms", "p95")}
+for a in dict.fromkeys(a for pair in pairs for a in pair.split()):
+    runs = [(load(f"kitti.{a}.{r}.se3.json"), load(f"kitti.{a}.{r}.none.json")) for r in range(1, repeats + 1)]
+    kitti[a] = {
+        "frames": get(runs[0][0], "pairs"),
+        "ate_se3_m": spread([get(s, "ape", "trans", "rmse") for s, _ in runs]),
+        "ate_unaligned_m": spread([get(n, "ape", "trans", "rmse") for _, n in runs]),
+        "compute_ms_median": spread([get(s, "timing", "compute_ms", "median") for s, _ in runs]),
+        "compute_ms_p95": spread([get(s, "timing", "compute_ms", "p95") for s, _ in runs]),
+        "peak_rss_mb": spread([get(s, "memory", "peak_rss_mb") for s, _ in runs]),
+        "transport_ms_median": spread([get(s, "timing", "transport_ms", "median") for s, _ in runs]),
+    }
+    for seq in ["hdl64", "vlp16"]:
+        j = load(f"{seq}.{a}.json")
+        synthetic.setdefault(seq, {})[a] = {
+            "frames": get(j, "pairs"), "ate_se3_m": get(j, "ape", "trans", "rmse"),
+            "t_err_pct": get(j, "kitti", "t_err_pct"), "r_err_deg_per_100m": get(j, "kitti", "r_err_deg_per_100m"),
+            "compute_ms_median": get(j, "timing", "compute_ms", "median"),
+            "compute_ms_p95": get(j, "timing", "compute_ms", "p95")}
 ratios = {}
 for pair in pairs:
     builtin, upstream = pair.split()

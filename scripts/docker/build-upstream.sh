@@ -6,6 +6,8 @@
 #   ../shared/upstream) with its sha256 checked; where the archive is not there, a clone of the repository
 #   at the pinned commit (git checks the commit's hash), archived under the same name;
 # - slamfuse/: the sources of slamfuse's adapter package (cmake -DSLAMFUSE_ADAPTER_ONLY=ON);
+# - common/PART/: each folder of images/common/ (code shared by recipes, e.g. the ROS stand-in) that
+#   images/NAME/common.list names, one a line;
 # - the folder's own files.
 # The base debian:bookworm comes from scripts/docker/base-image.sh; `docker build --network host` lets
 # apt-get inside the build reach Debian's archive without a bridge. Layers are cached by the daemon.
@@ -15,7 +17,7 @@ cd "$(dirname "$0")/../.."
 name=${1:?usage: build-upstream.sh NAME}
 recipe=images/$name
 [ -f "$recipe/Dockerfile" ] && [ -f "$recipe/sources" ] || {
-  echo "build-upstream: no image recipe $recipe (Dockerfile and sources); there are: $(cd images && ls -d -- */ | tr -d / | tr '\n' ' ')" >&2
+  echo "build-upstream: no image recipe $recipe (Dockerfile and sources); there are: $(cd images && ls -d -- */ | tr -d / | grep -vx common | tr '\n' ' ')" >&2
   exit 2
 }
 DOCKER_HOST=$(scripts/docker/host.sh)
@@ -46,6 +48,14 @@ while read -r archive sha256 repository commit; do
     rm -rf "$clone"
   fi
 done < "$recipe/sources"
+if [ -f "$recipe/common.list" ]; then
+  while read -r part; do
+    case "$part" in "" | "#"*) continue ;; esac
+    [ -d "images/common/$part" ] || { echo "build-upstream: $recipe/common.list names images/common/$part, which is not there" >&2; exit 2; }
+    mkdir -p "$context/common"
+    cp -r "images/common/$part" "$context/common/"
+  done < "$recipe/common.list"
+fi
 cp -r CMakeLists.txt cmake "$context/slamfuse/"
 cp -r lib/errors lib/stream lib/modules lib/algorithm lib/run lib/version.hpp.in "$context/slamfuse/lib/"
 base_log=$(mktemp)

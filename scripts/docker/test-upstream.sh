@@ -134,10 +134,15 @@ PY
 # floam: deterministic (one thread: Ceres is run single-threaded by upstream), on a 16-beam corridor.
 floam() { system floam floam 16; }
 
+# aloam: deterministic (lock step per scan, Ceres on one thread), on a 64-beam corridor with the HDL-64E's
+# field of view: its 64-line scan registration is KITTI's sensor's (upstream's HDL_64 launch file).
+aloam() { system aloam aloam 64; }
+
 for name in "$@"; do
   case "$name" in
   kiss-icp) kiss_icp ;;
   floam) floam ;;
+  aloam) aloam ;;
   *) echo "FAIL  no test for $name"; fails=$((fails + 1)) ;;
   esac
 done

@@ -1,0 +1,41 @@
+# The aloam adapter, built inside the image: upstream's three node mains as they are (its catkin CMake is not
+# used), each a shared library of its own on the ROS stand-in (images/common/ros-standin), with Debian's
+# ROS message and time headers, PCL, Ceres and Eigen, and slamfuse's adapter package.
+cmake_minimum_required(VERSION 3.25)
+project(aloam_adapter LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+find_package(slamfuse 0.1 REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common filters kdtree io)
+find_package(Ceres REQUIRED)
+find_package(Eigen3 REQUIRED)
+set(ALOAM_SOURCE "" CACHE PATH "upstream's source folder")
+set(ROS_STANDIN_SOURCE "" CACHE PATH "the ROS stand-in's folder")
+add_subdirectory(${ROS_STANDIN_SOURCE} ros-standin)
+find_library(ROSTIME rostime REQUIRED)
+
+# One node: upstream's src/NODE.cpp with its main renamed to ENTRY (a macro on the command line, the source
+# untouched), in a shared library that exports ENTRY alone. The three nodes define the same globals
+# (systemInited, mBuf, laserCloudCornerLast, ...): hidden, each library keeps its own.
+function(aloam_node name source entry)
+  add_library(${name} SHARED ${ALOAM_SOURCE}/src/${source})
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17) # upstream's -std=c++11; PCL 1.13 wants 14 or later
+  target_compile_definitions(${name} PRIVATE main=${entry})
+  target_compile_options(${name} PRIVATE -O3 -g -Wall) # upstream's flags
+  target_include_directories(${name} PRIVATE ${ALOAM_SOURCE}/include ${ALOAM_SOURCE}/src ${PCL_INCLUDE_DIRS})
+  target_link_libraries(${name} PRIVATE ros_standin ${ROSTIME} ${PCL_LIBRARIES} Ceres::ceres Eigen3::Eigen)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.map "{ global: extern \"C++\" { \"${entry}(int, char**)\"; }; local: *; };\n")
+  target_link_options(${name} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+  install(TARGETS ${name} LIBRARY DESTINATION lib)
+endfunction()
+aloam_node(aloam_scan_registration scanRegistration.cpp aloam_scan_registration_main)
+aloam_node(aloam_laser_odometry laserOdometry.cpp aloam_laser_odometry_main)
+aloam_node(aloam_laser_mapping laserMapping.cpp aloam_laser_mapping_main)
+
+add_executable(aloam-adapter aloam_adapter.cpp)
+set_target_properties(aloam-adapter PROPERTIES OUTPUT_NAME slam-adapter)
+target_include_directories(aloam-adapter PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(aloam-adapter PRIVATE slamfuse::adapter ros_standin ${ROSTIME} ${PCL_LIBRARIES}
+                      aloam_scan_registration aloam_laser_odometry aloam_laser_mapping)
+install(TARGETS aloam-adapter RUNTIME DESTINATION bin)

@@ -1,0 +1,10 @@
+# The ROS stand-in (README.md): libros_standin.so, the one copy of its state, and its headers ahead of the
+# system's (Debian's ROS headers: rostime for ros/time.h, the message packages) for the nodes that use it.
+# Used by an image's adapter CMakeLists with add_subdirectory(<this folder> ros-standin).
+find_package(Boost REQUIRED)
+add_library(ros_standin SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_standin.cpp)
+target_compile_features(ros_standin PUBLIC cxx_std_17)
+target_compile_options(ros_standin PRIVATE -Wall -Wextra -O2)
+target_include_directories(ros_standin BEFORE PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ros_standin PUBLIC Boost::boost)
+install(TARGETS ros_standin LIBRARY DESTINATION lib)
