@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 find_package(slamfuse 0.1 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common filters kdtree io)
+find_package(PCL REQUIRED COMPONENTS common filters kdtree) # not io: its VTK wants MPI; pcl_conversions only includes its header
 find_package(Ceres REQUIRED)
 find_package(Eigen3 REQUIRED)
 set(ALOAM_SOURCE "" CACHE PATH "upstream's source folder")
@@ -33,9 +33,14 @@ aloam_node(aloam_scan_registration scanRegistration.cpp aloam_scan_registration_
 aloam_node(aloam_laser_odometry laserOdometry.cpp aloam_laser_odometry_main)
 aloam_node(aloam_laser_mapping laserMapping.cpp aloam_laser_mapping_main)
 
+# The adapter's ROS side: C++17 (Debian's message headers use std::allocator<T>::rebind, gone in C++20).
+add_library(aloam_nodes STATIC aloam_nodes.cpp)
+set_target_properties(aloam_nodes PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+target_compile_options(aloam_nodes PRIVATE -Wall -Wextra)
+target_include_directories(aloam_nodes PUBLIC ${PCL_INCLUDE_DIRS})
+target_link_libraries(aloam_nodes PUBLIC ros_standin ${ROSTIME} ${PCL_LIBRARIES} Eigen3::Eigen
+                      PRIVATE aloam_scan_registration aloam_laser_odometry aloam_laser_mapping)
 add_executable(aloam-adapter aloam_adapter.cpp)
 set_target_properties(aloam-adapter PROPERTIES OUTPUT_NAME slam-adapter)
-target_include_directories(aloam-adapter PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(aloam-adapter PRIVATE slamfuse::adapter ros_standin ${ROSTIME} ${PCL_LIBRARIES}
-                      aloam_scan_registration aloam_laser_odometry aloam_laser_mapping)
+target_link_libraries(aloam-adapter PRIVATE slamfuse::adapter aloam_nodes)
 install(TARGETS aloam-adapter RUNTIME DESTINATION bin)

@@ -23,23 +23,13 @@
 #include "run/adapter.hpp"
 #include "stream/eigen_pose.hpp"
 
-#include <nav_msgs/Odometry.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl_conversions/pcl_conversions.h>
-#include <ros/standin.h>
-#include <sensor_msgs/PointCloud2.h>
+#include "aloam_nodes.hpp"
 
 #include <cstdio>
-#include <iostream>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <stdexcept>
-
-// The nodes' mains, renamed when their libraries were built (adapter/CMakeLists.txt).
-int aloam_scan_registration_main(int argc, char** argv);
-int aloam_laser_odometry_main(int argc, char** argv);
-int aloam_laser_mapping_main(int argc, char** argv);
 
 using namespace slamfuse;
 
@@ -50,13 +40,6 @@ struct Config {
     std::optional<double> minimum_range;            // metres; empty: the launch file's
     std::optional<double> mapping_line_resolution;  // metres; empty: the launch file's
     std::optional<double> mapping_plane_resolution; // metres; empty: the launch file's
-};
-
-/// laserMapping's latest /aft_mapped_to_init, written in its thread under the stand-in's progress lock.
-struct MappedPose {
-    ros::Time stamp;
-    Eigen::Isometry3d T_world_lidar = Eigen::Isometry3d::Identity();
-    bool any = false;
 };
 
 class AloamAdapter final : public algorithm::Algorithm {
@@ -73,40 +56,14 @@ class AloamAdapter final : public algorithm::Algorithm {
             throw std::invalid_argument("A-LOAM's scanRegistration knows 16, 32 and 64 scan lines; " +
                                         std::string(config_.scan_line ? "scan_line is " : "the LiDAR has ") +
                                         std::to_string(static_cast<int>(lines)) + " (set --param scan_line)");
-        static bool started = false; // the nodes keep their state in globals: one set of them a process
-        if (started) throw std::logic_error("A-LOAM's nodes run once per adapter process");
-        started = true;
-        const bool hdl64 = lines == 64; // aloam_velodyne_HDL_64.launch; the 16 and 32 files agree
-        ros::standin::set_param("scan_line", lines);
-        ros::standin::set_param("minimum_range", config_.minimum_range.value_or(hdl64 ? 5.0 : 0.3));
-        ros::standin::set_param("mapping_skip_frame", 1);
-        ros::standin::set_param("mapping_line_resolution",
-                                config_.mapping_line_resolution.value_or(hdl64 ? 0.4 : 0.2));
-        ros::standin::set_param("mapping_plane_resolution",
-                                config_.mapping_plane_resolution.value_or(hdl64 ? 0.8 : 0.4));
+        const bool hdl64 = lines == 64; // aloam_velodyne_HDL_64.launch; the VLP_16 and HDL_32 files agree
+        aloam::NodeParams params;
+        params.scan_line = static_cast<int>(lines);
+        params.minimum_range = config_.minimum_range.value_or(hdl64 ? 5.0 : 0.3);
+        params.mapping_line_resolution = config_.mapping_line_resolution.value_or(hdl64 ? 0.4 : 0.2);
+        params.mapping_plane_resolution = config_.mapping_plane_resolution.value_or(hdl64 ? 0.8 : 0.4);
         T_body_lidar_ = stream::to_isometry(lidar.T_body_sensor);
-
-        // Upstream prints its progress with printf and std::cout, many lines a scan; the protocol may own
-        // file descriptor 1. glibc's stdout is a variable (its manual says so): it goes to /dev/null.
-        std::fflush(stdout);
-        if (FILE* null = std::fopen("/dev/null", "w")) stdout = null;
-        std::cout.setstate(std::ios::badbit);
-
-        ros::standin::listen(
-            "/aft_mapped_to_init", typeid(nav_msgs::Odometry), [this](const ros::standin::Message& message) {
-                const auto& odometry = *static_cast<const nav_msgs::Odometry*>(message.get());
-                const auto& p = odometry.pose.pose;
-                mapped_.stamp = odometry.header.stamp;
-                mapped_.T_world_lidar =
-                    Eigen::Translation3d(p.position.x, p.position.y, p.position.z) *
-                    Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
-                mapped_.any = true;
-            });
-        ros::standin::start_node("scanRegistration", aloam_scan_registration_main);
-        ros::standin::start_node("laserOdometry", aloam_laser_odometry_main);
-        ros::standin::start_node("laserMapping", aloam_laser_mapping_main);
-        if (const std::string fault = ros::standin::wait_for_nodes(3); !fault.empty())
-            throw std::runtime_error("A-LOAM's nodes did not start: " + fault);
+        aloam::start_nodes(params);
     }
 
     algorithm::Output process(const stream::Record& record) override {
@@ -120,22 +77,12 @@ class AloamAdapter final : public algorithm::Algorithm {
             q.x = p.x, q.y = p.y, q.z = p.z, q.intensity = p.intensity;
             scan.push_back(q);
         }
-        auto message = boost::make_shared<sensor_msgs::PointCloud2>();
-        pcl::toROSMsg(scan, *message);
-        message->header.frame_id = "/velodyne";
-        message->header.stamp.sec = static_cast<std::uint32_t>(record.header.stamp_ns / 1'000'000'000);
-        message->header.stamp.nsec = static_cast<std::uint32_t>(record.header.stamp_ns % 1'000'000'000);
-        const ros::Time stamp = message->header.stamp;
-        ros::standin::publish("/velodyne_points", typeid(sensor_msgs::PointCloud2), message);
-        const std::string fault =
-            ros::standin::wait_until([&] { return mapped_.any && mapped_.stamp == stamp; });
-        if (!fault.empty()) throw std::runtime_error("A-LOAM failed: " + fault);
-        return {stream::to_pose(stream::body_motion(T_body_lidar_, mapped_.T_world_lidar)), {}};
+        const Eigen::Isometry3d T_world_lidar = aloam::map_scan(scan, record.header.stamp_ns);
+        return {stream::to_pose(stream::body_motion(T_body_lidar_, T_world_lidar)), {}};
     }
 
   private:
     Config config_;
-    MappedPose mapped_;
     Eigen::Isometry3d T_body_lidar_ = Eigen::Isometry3d::Identity();
 };
 

@@ -15,6 +15,8 @@
 #include "ros/standin.h"
 
 #include <ros/duration.h>
+#include <ros/message_event.h> // ros::DefaultMessageCreator, which pcl_conversions specialises
+#include <ros/static_assert.h> // ROS_STATIC_ASSERT, used by pcl_conversions
 #include <ros/time.h>
 
 #include <boost/make_shared.hpp>
