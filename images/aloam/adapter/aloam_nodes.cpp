@@ -10,6 +10,8 @@
 
 #include <boost/make_shared.hpp>
 
+#include <cmath>
+
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -74,7 +76,10 @@ Eigen::Isometry3d map_scan(const pcl::PointCloud<pcl::PointXYZI>& scan, std::int
     message->header.stamp.nsec = static_cast<std::uint32_t>(stamp_ns % 1'000'000'000);
     const ros::Time stamp = message->header.stamp;
     ros::standin::publish("/velodyne_points", typeid(sensor_msgs::PointCloud2), message);
-    const std::string fault = ros::standin::wait_until([&] { return mapped.any && mapped.stamp == stamp; });
+    // laserOdometry and laserMapping pass the stamp on through toSec() and fromSec(): a 1.3e9 s stamp
+    // comes back within a microsecond, not to the nanosecond.
+    const std::string fault = ros::standin::wait_until(
+        [&] { return mapped.any && std::abs((mapped.stamp - stamp).toSec()) < 1e-6; });
     if (!fault.empty()) throw std::runtime_error("A-LOAM failed: " + fault);
     return mapped.T_world_lidar;
 }
