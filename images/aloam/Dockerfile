@@ -4,15 +4,19 @@
 # pinned archive in upstream/ (sha256 checked), the adapter package's sources in slamfuse/ and the stand-in
 # in common/ros-standin/ (named in ./common.list). Nothing is downloaded at run time.
 FROM debian:bookworm
+# The first three steps are images/floam's, word for word: the daemon reuses those layers (PCL, Ceres and
+# the adapter package, most of the build time) when slamfuse/floam is built.
 RUN apt-get update && apt-get install -y --no-install-recommends \
       g++ cmake make patch libpcl-dev libceres-dev libeigen3-dev nlohmann-json3-dev \
-      libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libpcl-conversions-dev libtf-dev \
     && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY slamfuse/ slamfuse/
 RUN cmake -S slamfuse -B slamfuse-build -DSLAMFUSE_ADAPTER_ONLY=ON -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_INSTALL_PREFIX=/opt/slamfuse > /dev/null \
     && cmake --build slamfuse-build -j"$(nproc)" && cmake --install slamfuse-build > /dev/null
+RUN apt-get update && apt-get install -y --no-install-recommends \
+      libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libpcl-conversions-dev libtf-dev \
+    && rm -rf /var/lib/apt/lists/*
 COPY upstream/ upstream/
 COPY patches/ patches/
 RUN tar xzf upstream/a-loam-e51f88c.tar.gz \
