@@ -14,6 +14,7 @@ COPY upstream/ upstream/
 COPY patches/ patches/
 RUN tar xzf upstream/floam-76e9b02.tar.gz \
     && for p in patches/*.patch; do patch -d floam-76e9b02 -p1 < "$p"; done
+COPY common/ common/
 COPY adapter/ adapter/
 RUN cmake -S adapter -B adapter-build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=/opt/slamfuse \
       -DFLOAM_SOURCE=/src/floam-76e9b02 \

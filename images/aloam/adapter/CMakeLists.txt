@@ -42,5 +42,6 @@ target_link_libraries(aloam_nodes PUBLIC ros_standin ${ROSTIME} ${PCL_LIBRARIES}
                       PRIVATE aloam_scan_registration aloam_laser_odometry aloam_laser_mapping)
 add_executable(aloam-adapter aloam_adapter.cpp)
 set_target_properties(aloam-adapter PROPERTIES OUTPUT_NAME slam-adapter)
+target_include_directories(aloam-adapter PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common/loam-scan)
 target_link_libraries(aloam-adapter PRIVATE slamfuse::adapter aloam_nodes)
 install(TARGETS aloam-adapter RUNTIME DESTINATION bin)

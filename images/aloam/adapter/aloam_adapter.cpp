@@ -24,6 +24,7 @@
 #include "stream/eigen_pose.hpp"
 
 #include "aloam_nodes.hpp"
+#include "loam_scan.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -47,18 +48,11 @@ class AloamAdapter final : public algorithm::Algorithm {
     explicit AloamAdapter(Config config) : config_(config) {}
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
-        if (sensors.size() != 1)
-            throw std::invalid_argument("aloam takes exactly one LiDAR; the stream describes " +
-                                        std::to_string(sensors.size()));
-        const stream::SensorInfo& lidar = sensors.begin()->second;
-        const double lines = config_.scan_line.value_or(lidar.beams);
-        if (lines != 16 && lines != 32 && lines != 64)
-            throw std::invalid_argument("A-LOAM's scanRegistration knows 16, 32 and 64 scan lines; " +
-                                        std::string(config_.scan_line ? "scan_line is " : "the LiDAR has ") +
-                                        std::to_string(static_cast<int>(lines)) + " (set --param scan_line)");
+        const stream::SensorInfo& lidar = loam_scan::the_lidar(sensors, "aloam");
+        const int lines = loam_scan::scan_lines(lidar, config_.scan_line, "A-LOAM's scanRegistration");
         const bool hdl64 = lines == 64; // aloam_velodyne_HDL_64.launch; the VLP_16 and HDL_32 files agree
         aloam::NodeParams params;
-        params.scan_line = static_cast<int>(lines);
+        params.scan_line = lines;
         params.minimum_range = config_.minimum_range.value_or(hdl64 ? 5.0 : 0.3);
         params.mapping_line_resolution = config_.mapping_line_resolution.value_or(hdl64 ? 0.4 : 0.2);
         params.mapping_plane_resolution = config_.mapping_plane_resolution.value_or(hdl64 ? 0.8 : 0.4);
@@ -70,14 +64,8 @@ class AloamAdapter final : public algorithm::Algorithm {
         const auto cloud = stream::decode<stream::PointCloud>(record);
         if (cloud.points.empty()) // scanRegistration reads the first and the last point unchecked
             throw std::invalid_argument("an empty scan (A-LOAM's scanRegistration would read past it)");
-        pcl::PointCloud<pcl::PointXYZI> scan;
-        scan.reserve(cloud.points.size());
-        for (const stream::Point& p : cloud.points) {
-            pcl::PointXYZI q;
-            q.x = p.x, q.y = p.y, q.z = p.z, q.intensity = p.intensity;
-            scan.push_back(q);
-        }
-        const Eigen::Isometry3d T_world_lidar = aloam::map_scan(scan, record.header.stamp_ns);
+        const Eigen::Isometry3d T_world_lidar =
+            aloam::map_scan(loam_scan::to_pcl(cloud), record.header.stamp_ns);
         return {stream::to_pose(stream::body_motion(T_body_lidar_, T_world_lidar)), {}};
     }
 

@@ -14,6 +14,7 @@
 #include "stream/eigen_pose.hpp"
 
 #include "laserProcessingClass.h"
+#include "loam_scan.hpp"
 #include "odomEstimationClass.h"
 
 #include <cmath>
@@ -38,15 +39,8 @@ class FloamAdapter final : public algorithm::Algorithm {
     explicit FloamAdapter(Config config) : config_(config) {}
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
-        if (sensors.size() != 1)
-            throw std::invalid_argument("floam takes exactly one LiDAR; the stream describes " +
-                                        std::to_string(sensors.size()));
-        const stream::SensorInfo& lidar = sensors.begin()->second;
-        const double lines = config_.scan_line.value_or(lidar.beams);
-        if (lines != 16 && lines != 32 && lines != 64)
-            throw std::invalid_argument("F-LOAM's feature extraction knows 16, 32 and 64 scan lines; " +
-                                        std::string(config_.scan_line ? "scan_line is " : "the LiDAR has ") +
-                                        std::to_string(static_cast<int>(lines)) + " (set --param scan_line)");
+        const stream::SensorInfo& lidar = loam_scan::the_lidar(sensors, "floam");
+        const int lines = loam_scan::scan_lines(lidar, config_.scan_line, "F-LOAM's feature extraction");
         const double period = config_.scan_period.value_or(lidar.rate_hz > 0 ? 1.0 / lidar.rate_hz : 0.1);
         lidar::Lidar param;
         param.setScanPeriod(period);
@@ -61,13 +55,8 @@ class FloamAdapter final : public algorithm::Algorithm {
 
     algorithm::Output process(const stream::Record& record) override {
         const auto cloud = stream::decode<stream::PointCloud>(record);
-        pcl::PointCloud<pcl::PointXYZI>::Ptr scan(new pcl::PointCloud<pcl::PointXYZI>());
-        scan->reserve(cloud.points.size());
-        for (const stream::Point& p : cloud.points) {
-            pcl::PointXYZI q;
-            q.x = p.x, q.y = p.y, q.z = p.z, q.intensity = p.intensity;
-            scan->push_back(q);
-        }
+        pcl::PointCloud<pcl::PointXYZI>::Ptr scan(
+            new pcl::PointCloud<pcl::PointXYZI>(loam_scan::to_pcl(cloud)));
         pcl::PointCloud<pcl::PointXYZI>::Ptr edge(new pcl::PointCloud<pcl::PointXYZI>());
         pcl::PointCloud<pcl::PointXYZI>::Ptr surf(new pcl::PointCloud<pcl::PointXYZI>());
         processing_.featureExtraction(scan, edge, surf);
