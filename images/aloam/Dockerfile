@@ -26,7 +26,8 @@ COPY adapter/ adapter/
 RUN cmake -S adapter -B adapter-build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=/opt/slamfuse \
       -DALOAM_SOURCE=/src/a-loam-e51f88c -DROS_STANDIN_SOURCE=/src/common/ros-standin \
       -DCMAKE_INSTALL_PREFIX=/usr/local \
-    && cmake --build adapter-build -j"$(nproc)" && cmake --install adapter-build > /dev/null \
+    && cmake --build adapter-build -j"$(nproc)" && adapter-build/ros-standin/ros_standin_test \
+    && cmake --install adapter-build > /dev/null \
     && rm -rf /src/*-build
 RUN useradd --create-home --uid 1000 slam
 USER slam

@@ -2,9 +2,16 @@
 # system's (Debian's ROS headers: rostime for ros/time.h, the message packages) for the nodes that use it.
 # Used by an image's adapter CMakeLists with add_subdirectory(<this folder> ros-standin).
 find_package(Boost REQUIRED)
+find_library(ROSTIME rostime REQUIRED) # Debian's rostime, behind ros/time.h
 add_library(ros_standin SHARED ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_standin.cpp)
 target_compile_features(ros_standin PUBLIC cxx_std_17)
 target_compile_options(ros_standin PRIVATE -Wall -Wextra -O2)
 target_include_directories(ros_standin BEFORE PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ros_standin PUBLIC Boost::boost)
+target_link_libraries(ros_standin PUBLIC Boost::boost ${ROSTIME})
 install(TARGETS ros_standin LIBRARY DESTINATION lib)
+
+# Its own checks (test/standin_test.cpp), run by the image build: `ros_standin_test` exits 1 on a failure.
+add_executable(ros_standin_test ${CMAKE_CURRENT_SOURCE_DIR}/test/standin_test.cpp)
+set_target_properties(ros_standin_test PROPERTIES CXX_STANDARD 17) # Debian's message headers: no C++20
+target_compile_options(ros_standin_test PRIVATE -Wall -Wextra)
+target_link_libraries(ros_standin_test PRIVATE ros_standin)
