@@ -77,7 +77,7 @@ test-docker: deps-docker build
 # else a private one whose state persists under $(BUILD)/docker (`make docker-host` prints it, `make
 # docker-stop` stops it). test-upstream runs the CI systems through slam-run --image; test-upstream-all all.
 UPSTREAM_IMAGES := $(patsubst images/%/Dockerfile,%,$(wildcard images/*/Dockerfile))
-UPSTREAM_CI     := kiss-icp floam
+UPSTREAM_CI     := kiss-icp floam aloam
 .PHONY: images docker-host docker-stop test-upstream test-upstream-all $(addprefix image-,$(UPSTREAM_IMAGES))
 images: $(addprefix image-,$(UPSTREAM_IMAGES))
 $(addprefix image-,$(UPSTREAM_IMAGES)): image-%: deps-docker

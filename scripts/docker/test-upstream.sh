@@ -96,7 +96,8 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --quiet < "$dir/kitti.slf" > "$dir/crash.slf" 2> "$dir/crash.err" &
   local run=$! pid=""
   for _ in $(seq 1 100); do
-    box=$(docker ps -q --filter label=slamfuse.run | head -1)
+    # this run's container (named slamfuse-run-HOST-PID-...), not another run's on a shared daemon
+    box=$(docker ps -q --filter label=slamfuse.run --filter "name=-$run-" | head -1)
     [ -n "$box" ] && pid=$(docker top "$box" -eo pid,args 2> /dev/null | awk '/slam-adapter/ && !/--idle/ {print $1; exit}')
     [ -n "$pid" ] && break
     sleep 0.1

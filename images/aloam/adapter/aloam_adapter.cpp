@@ -2,8 +2,9 @@
 // licence), each its own library, run as threads of this process on slamfuse's ROS stand-in
 // (images/common/ros-standin) and served over the adapter protocol as the algorithm `aloam`.
 //
-// Lock step, per scan (README.md): process() publishes the scan on /velodyne_points and blocks in
-// wait_until() until laserMapping publishes /aft_mapped_to_init with the scan's stamp. In between:
+// Lock step, per scan (README.md): process(), through aloam::map_scan (aloam_nodes.cpp), publishes the
+// scan on /velodyne_points and blocks in wait_until() until laserMapping publishes /aft_mapped_to_init
+// with the scan's stamp. In between:
 //   scanRegistration's thread, blocked in ros::spin, runs laserCloudHandler: five clouds out;
 //   laserOdometry's thread, blocked in Rate::sleep (which waits for a message), runs its loop once:
 //     /laser_odom_to_init and three clouds out (mapping_skip_frame 1: every scan goes to mapping);
