@@ -7,21 +7,17 @@
 # every byte is read: the plain file through its mapping, a compressed one through its decompressor).
 # Writes bench/results/compress.json and prints a table. Usage: scripts/bench-compress.sh BUILD_DIR
 . "$(dirname "$0")/bench-common.sh"
-teddy=$data/tum/rgbd_dataset_freiburg3_teddy
-[ -d "$teddy" ] || { echo "bench-compress: $teddy is missing (README, 'Data')" >&2; exit 1; }
-mkdir -p "$root/bench/results"
+teddy=$(need_data tum/rgbd_dataset_freiburg3_teddy)
 cmake --build "$build" --target slam-convert slam-fuzz >/dev/null
 
 python3 - "$bin" "$teddy" "$tmp" "$root/bench/results/compress.json" "$cores" <<'PY'
-import json, os, statistics, subprocess, sys, time
+import bench_timing, json, os, statistics, subprocess, sys, time
 bin, teddy, tmp, out, cores = sys.argv[1:6]
 REPEATS = 5
 FORMATS = [("gzip", ".gz"), ("xz", ".xz"), ("zstd", ".zst")]
 
 def timed(cmd):
-    start = time.perf_counter()
-    subprocess.run(f"{cores} {cmd}", shell=True, check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    return bench_timing.timed(cmd, cores)
 
 none = os.path.join(tmp, "none.json")
 with open(none, "w") as f:

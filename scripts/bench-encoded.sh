@@ -8,20 +8,16 @@
 # raw pixels are used in place, encoded ones are decoded once (stream::pixels), the rest of the work equal.
 # Writes bench/results/encoded.json and prints the table of docs/benchmarks.md. Usage: scripts/bench-encoded.sh BUILD_DIR
 . "$(dirname "$0")/bench-common.sh"
-teddy=$data/tum/rgbd_dataset_freiburg3_teddy
-[ -d "$teddy" ] || { echo "bench-encoded: $teddy is missing (README, 'Data')" >&2; exit 1; }
-mkdir -p "$root/bench/results"
+teddy=$(need_data tum/rgbd_dataset_freiburg3_teddy)
 cmake --build "$build" --target slam-convert slam-fuzz >/dev/null
 
 python3 - "$bin" "$teddy" "$tmp" "$root/bench/results/encoded.json" "$cores" <<'PY'
-import json, os, statistics, subprocess, sys, time
+import bench_timing, json, os, statistics, subprocess, sys, time
 bin, teddy, tmp, out, cores = sys.argv[1:6]
 REPEATS = 5
 
 def timed(cmd):
-    start = time.perf_counter()
-    subprocess.run(f"{cores} {cmd}", shell=True, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    return bench_timing.timed(cmd, cores)
 
 every = os.path.join(tmp, "every.json")
 with open(every, "w") as f:

@@ -56,7 +56,6 @@ perturb() { # NAME KIND PARAM VALUE
 for p in 0.3 0.6 0.9; do perturb "dropout_$p" dropout probability "$p"; done
 for s in 0.05 0.1 0.2; do perturb "range_noise_$s" range_noise stddev_m "$s"; done
 
-mkdir -p "$root/bench/results"
 python3 - "$tmp" "$root/bench/results/lidar.json" <<'PY'
 import json, os, sys
 tmp, out = sys.argv[1], sys.argv[2]

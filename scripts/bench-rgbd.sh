@@ -44,7 +44,6 @@ fuzz() { # NAME PERTURBATION-JSON
 for d in -100 -50 50 100; do fuzz "brightness_$d" "{\"kind\": \"brightness\", \"delta\": $d}"; done
 for k in 3 7 15 31; do fuzz "blur_$k" "{\"kind\": \"blur\", \"k\": $k}"; done
 
-mkdir -p "$root/bench/results"
 python3 - "$tmp" "$root/bench/results/rgbd.json" "$synthetic_args" <<'PY'
 import json, os, sys
 tmp, out = sys.argv[1], sys.argv[2]

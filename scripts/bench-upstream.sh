@@ -46,7 +46,6 @@ for pair in "${pairs[@]}"; do
   done
 done
 
-mkdir -p "$root/bench/results"
 python3 - "$tmp" "$root/bench/results/upstream.json" "$repeats" "$frames" "${pairs[@]}" <<'PY'
 import json, os, statistics, sys
 tmp, out, repeats, frames, pairs = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]

@@ -10,7 +10,6 @@
 # Usage: scripts/bench-visual.sh BUILD_DIR  -> bench/results/visual.json and a table on stdout.
 # BENCH_VISUAL_ONLY=dark-window runs only that part (merged into an existing visual.json).
 . "$(dirname "$0")/bench-common.sh"
-mkdir -p "$root/bench/results"
 
 dark_window() {
     [ -f "$tmp/teddy.slam" ] || "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" > "$tmp/teddy.slam" 2> /dev/null

@@ -60,13 +60,18 @@ std::string run_darkened(const std::string& dir, const std::string& clean, int f
     return run_orb(dir + "/dark.slam", "--param mode=rgbd");
 }
 
-/// The one tracking-lost event (at `lost_at`) and the one relocalised event after it: its frame.
-std::uint64_t lost_once_then_relocalised(const RunOutput& run, std::uint64_t lost_at) {
+/// A complete run with one tracking-lost event, at `lost_at`, and one relocalised event within the
+/// first three frames from `light_again` (the first undarkened frame): the relocalised frame.
+std::uint64_t lost_once_then_relocalised(const RunOutput& run, std::uint64_t lost_at,
+                                         std::uint64_t light_again) {
+    CHECK(run.complete);
     const auto lost = frames_with(run, stream::EventKind::TrackingLost);
     const auto relocalised = frames_with(run, stream::EventKind::Relocalised);
     REQUIRE(lost.size() == 1);
     CHECK(lost[0] == lost_at);
     REQUIRE(relocalised.size() == 1);
+    CHECK(relocalised[0] >= light_again);
+    CHECK(relocalised[0] <= light_again + 2);
     return relocalised[0];
 }
 
@@ -77,12 +82,9 @@ TEST_CASE("orb rgbd: teddy darkened over frames 60-89 is lost at 60 and relocali
     const std::string& clean = converted("tum '" + data_dir("tum/rgbd_dataset_freiburg3_teddy") + "'");
     const std::string out = run_darkened(dir, clean, 60, 89, -250);
     const RunOutput run = read_run_output(out);
-    CHECK(run.complete);
 
     // Lost once, at the first dark frame; relocalised once, within the first frames after the darkness.
-    const std::uint64_t back = lost_once_then_relocalised(run, 60);
-    CHECK(back >= 90);
-    CHECK(back <= 92);
+    const std::uint64_t back = lost_once_then_relocalised(run, 60, 90);
     // Poses: frames 0-59 and, after the darkness, every one of frames back..156.
     int before = 0, dark = 0, after = 0;
     for (const auto& [frame, pose] : run.poses)
@@ -119,12 +121,9 @@ TEST_CASE(
     const std::string dir = temp_dir();
     const std::string out = run_darkened(dir, clean, 200, 250, -255);
     const RunOutput run = read_run_output(out);
-    CHECK(run.complete);
 
     // One lost and one relocalised event: the pair, and nothing lost again after it.
-    const std::uint64_t back = lost_once_then_relocalised(run, 200);
-    CHECK(back >= 251);
-    CHECK(back <= 253);
+    const std::uint64_t back = lost_once_then_relocalised(run, 200, 251);
     for (std::uint64_t f = 0; f < 280; ++f) {
         CAPTURE(f);
         CHECK(run.poses.count(f) == (f < 200 || f >= back ? 1u : 0u));

@@ -21,7 +21,8 @@ namespace {
 
 constexpr int kFrames = 10;
 int frames_written = kFrames;
-double frame5_qw = 1; // w of the estimate's quaternion at frame 5 (x = y = z = 0)
+double frame5_qw = 1;     // w of the estimate's quaternion at frame 5 (x = y = z = 0)
+bool transported = false; // frame f's timing also reports 2 (f + 1) ms of transport (an external run)
 
 /// Camera 16x8: left half 0, right half 100 (brightness 50, contrast 50; Sobel x gives 4 x 100 on the
 /// two columns beside the edge: Tenengrad 2 x 8 x 400 / 128 = 50). Depth 4x2 with 2 of 8 pixels empty.
@@ -67,7 +68,8 @@ void write_test_stream(const std::string& path, bool finish) {
                     encode(PoseRecord{{{1.0 * f, 0, 0}, {0, 0, 0, 1}}, 0}));
             w.write(RecordType::EstimatedPose, meta(4),
                     encode(PoseRecord{{{1.0 * f, 0.1, 0}, {0, 0, 0, f == 5 ? frame5_qw : 1.0}}, 0}));
-            w.write(meta(4), Timing{(f + 1) * 1'000'000LL, 0, 0, (f + 1) * 1024LL * 1024});
+            w.write(meta(4), Timing{(f + 1) * 1'000'000LL, 0, transported ? 2 * (f + 1) * 1'000'000LL : 0,
+                                    (f + 1) * 1024LL * 1024});
             if (f == 8) w.write(meta(4), Event{EventKind::Crashed, "segfault"});
         }
         if (finish) w.finish();
@@ -105,6 +107,7 @@ TEST_CASE("stream mode: trajectory, timing, memory, input metrics, failure") {
     CHECK(t["compute_ms"]["max"].get<double>() == doctest::Approx(10));
     CHECK(t["total_s"].get<double>() == doctest::Approx(0.055));
     CHECK(t["fps"].get<double>() == doctest::Approx(10 / 0.055));
+    CHECK_FALSE(t.contains("transport_ms")); // an in-process run moves nothing
     CHECK(j["memory"]["peak_rss_mb"].get<double>() == doctest::Approx(10));
     const json& in = j["input_metrics"];
     CHECK(in["brightness"]["mean"].get<double>() == doctest::Approx(50));
@@ -142,6 +145,22 @@ TEST_CASE("stream mode: trajectory, timing, memory, input metrics, failure") {
         test::sh(test::bin("slam-eval") + " --json --align none --fail-time 0.0075 --no-fail-events -i " +
                  dir + "/in.slf");
     CHECK(json::parse(stuck.out)["failure"]["first_frame"] == 7); // frame 7 takes 8 ms
+}
+
+TEST_CASE("stream mode: an external run's transport time is summarised apart from its compute time") {
+    const std::string dir = test::temp_dir();
+    transported = true;
+    write_test_stream(dir + "/in.slf", true);
+    transported = false;
+    const test::Run r = test::sh(test::bin("slam-eval") + " --json --align none -i " + dir + "/in.slf");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const json t = json::parse(r.out)["timing"];
+    // Transport 2, 4, ..., 20 ms: median 11; p95 at rank 0.95 x 9 = 8.55 between 18 and 20: 19.1.
+    CHECK(t["transport_ms"]["median"].get<double>() == doctest::Approx(11));
+    CHECK(t["transport_ms"]["p95"].get<double>() == doctest::Approx(19.1));
+    CHECK(t["compute_ms"]["median"].get<double>() == doctest::Approx(5.5)); // compute stays the wall time
+    CHECK(t["total_s"].get<double>() == doctest::Approx(0.055));
 }
 
 TEST_CASE("--emit-stream forwards every record and adds a metric record per frame") {
