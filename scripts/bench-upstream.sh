@@ -9,7 +9,10 @@
 # 2. Synthetic 1 km corridors (1000 frames at 10 m/s, 64 and 16 beams), once: ATE after SE(3) and the
 #    KITTI segment errors.
 # Speed is a ratio in the same run: built-in median compute / upstream median compute (below 1: the
-# built-in is faster). Both run on the same 2 cores (the container is not pinned; neither is slam-run).
+# built-in is faster), of the wall time and of the CPU time per frame (every thread of the process: on a
+# machine shared with other work the wall time of a multi-threaded system suffers more than that of a
+# single-threaded one, its CPU time hardly). Both run on the same 2 cores (the container is not pinned;
+# neither is slam-run).
 # Usage: scripts/bench-upstream.sh BUILD_DIR -> bench/results/upstream.json and tables on stdout.
 # Needs the images (make image-kiss-icp image-floam). SYNTH_FRAMES shortens the corridors for a quick check.
 . "$(dirname "$0")/bench-common.sh"
@@ -75,6 +78,7 @@ for pair in pairs:
             "ate_unaligned_m": spread([get(n, "ape", "trans", "rmse") for _, n in runs]),
             "compute_ms_median": spread([get(s, "timing", "compute_ms", "median") for s, _ in runs]),
             "compute_ms_p95": spread([get(s, "timing", "compute_ms", "p95") for s, _ in runs]),
+            "cpu_ms_median": spread([get(s, "timing", "cpu_ms", "median") for s, _ in runs]),
             "peak_rss_mb": spread([get(s, "memory", "peak_rss_mb") for s, _ in runs]),
             "transport_ms_median": spread([get(s, "timing", "transport_ms", "median") for s, _ in runs]),
         }
@@ -85,28 +89,32 @@ for pair in pairs:
                 "t_err_pct": get(j, "kitti", "t_err_pct"), "r_err_deg_per_100m": get(j, "kitti", "r_err_deg_per_100m"),
                 "compute_ms_median": get(j, "timing", "compute_ms", "median"),
                 "compute_ms_p95": get(j, "timing", "compute_ms", "p95")}
-ratios = {}
-for pair in pairs:
-    builtin, upstream = pair.split()
-    b, u = kitti[builtin]["compute_ms_median"], kitti[upstream]["compute_ms_median"]
-    ratios[f"{builtin}/{upstream}"] = b["median"] / u["median"] if b and u and u["median"] else None
+def ratio(key, builtin, upstream):
+    b, u = kitti[builtin][key], kitti[upstream][key]
+    return b["median"] / u["median"] if b and u and u["median"] else None
+ratios = {f"{b}/{u}": ratio("compute_ms_median", b, u) for b, u in (p.split() for p in pairs)}
+cpu_ratios = {f"{b}/{u}": ratio("cpu_ms_median", b, u) for b, u in (p.split() for p in pairs)}
+loadavg = os.getloadavg()[0]
 result = {"kitti": {"dataset": "kitti raw 2011_09_26_drive_0013_sync, 40 frames", "repeats": repeats, "runs": kitti},
           "synthetic": {"sequence": f"slam-convert synthetic --trajectory corridor --speed 10 --frames {frames}",
                         "runs": synthetic},
-          "compute_ratio_builtin_over_upstream": ratios, "nproc": os.cpu_count()}
+          "compute_ratio_builtin_over_upstream": ratios, "cpu_ratio_builtin_over_upstream": cpu_ratios,
+          "nproc": os.cpu_count(), "load_average_1min_at_end": loadavg}
 json.dump(result, open(out, "w"), indent=2)
 def f(x, fmt="{:.3f}"):
     return fmt.format(x) if x is not None else "-"
 def sp(s, fmt="{:.3f}"):
     return f"{fmt.format(s['median'])} ({fmt.format(s['min'])}-{fmt.format(s['max'])})" if s else "-"
 print(f"KITTI raw slice, {repeats} repeats: median (min-max)")
-print(f"{'algorithm':<10} {'ATE se3 m':>22} {'ATE raw m':>22} {'compute ms':>22} {'p95 ms':>22} {'RSS MiB':>10} {'transport ms':>13}")
+print(f"{'algorithm':<10} {'ATE se3 m':>22} {'ATE raw m':>22} {'compute ms':>22} {'p95 ms':>22} {'CPU ms':>22}"
+      f" {'RSS MiB':>10} {'transport ms':>13}")
 for a, r in kitti.items():
     print(f"{a:<10} {sp(r['ate_se3_m']):>22} {sp(r['ate_unaligned_m']):>22} {sp(r['compute_ms_median'], '{:.1f}'):>22}"
-          f" {sp(r['compute_ms_p95'], '{:.1f}'):>22} {f(get(r, 'peak_rss_mb', 'median'), '{:.0f}'):>10}"
-          f" {f(get(r, 'transport_ms_median', 'median'), '{:.2f}'):>13}")
-for k, v in ratios.items():
-    print(f"compute ratio {k}: {f(v, '{:.2f}')}")
+          f" {sp(r['compute_ms_p95'], '{:.1f}'):>22} {sp(r['cpu_ms_median'], '{:.1f}'):>22}"
+          f" {f(get(r, 'peak_rss_mb', 'median'), '{:.0f}'):>10} {f(get(r, 'transport_ms_median', 'median'), '{:.2f}'):>13}")
+for k in ratios:
+    print(f"ratio {k}: compute (wall) {f(ratios[k], '{:.2f}')}, CPU {f(cpu_ratios[k], '{:.2f}')}")
+print(f"load average (1 min) at the end: {loadavg:.1f} on {os.cpu_count()} cores")
 print()
 print(f"synthetic corridor ({frames} frames)")
 print(f"{'sequence':<16} {'ATE se3 m':>10} {'t_err %':>8} {'r deg/100m':>10} {'compute ms':>10}")

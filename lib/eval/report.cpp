@@ -215,9 +215,11 @@ std::string to_json(const Summary& s) {
                          {"max", number(s.timing->max_ms)}}},
                        {"fps", number(s.timing->fps)},
                        {"total_s", number(s.timing->total_s)}};
-    if (s.timing && std::isfinite(s.timing->transport_median_ms))
-        j["timing"]["transport_ms"] = {{"median", number(s.timing->transport_median_ms)},
-                                       {"p95", number(s.timing->transport_p95_ms)}};
+    if (s.timing)
+        for (const auto& [key, m] :
+             {std::pair{"cpu_ms", s.timing->cpu}, std::pair{"transport_ms", s.timing->transport}})
+            if (std::isfinite(m.median))
+                j["timing"][key] = {{"median", number(m.median)}, {"p95", number(m.p95)}};
     if (s.peak_rss_mb) j["memory"] = {{"peak_rss_mb", number(*s.peak_rss_mb)}};
     for (const auto& [key, metrics] : {std::pair{"input_metrics", &s.input_metrics},
                                        std::pair{"perturbed_input_metrics", &s.perturbed_input_metrics}}) {
@@ -269,6 +271,12 @@ std::string to_table(const Summary& s) {
           << " ms, median " << fmt(s.timing->median_ms, "%.3f") << " ms, p95 "
           << fmt(s.timing->p95_ms, "%.3f") << " ms, max " << fmt(s.timing->max_ms, "%.3f") << " ms, "
           << fmt(s.timing->fps, "%.1f") << " frames/s, total " << fmt(s.timing->total_s, "%.3f") << " s\n";
+    if (s.timing)
+        for (const auto& [label, m] :
+             {std::pair{"cpu           ", s.timing->cpu}, std::pair{"transport     ", s.timing->transport}})
+            if (std::isfinite(m.median))
+                o << label << "median " << fmt(m.median, "%.3f") << " ms, p95 " << fmt(m.p95, "%.3f")
+                  << " ms\n";
     if (s.peak_rss_mb) o << "memory        peak RSS " << fmt(*s.peak_rss_mb, "%.1f") << " MB\n";
     if (!s.input_metrics.empty()) {
         o << "\n";

@@ -28,7 +28,7 @@ struct Collected {
     std::vector<std::uint64_t> gt_frames, est_frames, est_final_frames;
     std::map<std::uint64_t, FrameData> frames;
     std::map<std::string, std::vector<double>> input_values;
-    std::vector<double> compute_ms, transport_ms;
+    std::vector<double> compute_ms, transport_ms, cpu_ms;
     std::int64_t peak_rss = -1;
     std::vector<EventSeen> events;
     int gt_sensor = -1;
@@ -90,6 +90,7 @@ void collect(Collected& c, const stream::Reader& reader, const stream::Record& r
         const double ms = static_cast<double>(t.wall_ns) / 1e6;
         c.compute_ms.push_back(ms);
         c.transport_ms.push_back(static_cast<double>(t.transport_ns) / 1e6);
+        c.cpu_ms.push_back(static_cast<double>(t.cpu_ns) / 1e6);
         c.frames[frame].compute_ms = ms;
         c.peak_rss = std::max(c.peak_rss, t.peak_rss_bytes);
         break;
@@ -223,11 +224,15 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
         row.perturbation = it->second.perturbation;
         row.compute_ms = it->second.compute_ms;
     }
-    if (!c.compute_ms.empty()) summary.timing = timing_summary(c.compute_ms);
-    if (summary.timing &&
-        std::any_of(c.transport_ms.begin(), c.transport_ms.end(), [](double ms) { return ms > 0; })) {
-        summary.timing->transport_median_ms = percentile(c.transport_ms, 50);
-        summary.timing->transport_p95_ms = percentile(c.transport_ms, 95);
+    if (!c.compute_ms.empty()) {
+        summary.timing = timing_summary(c.compute_ms);
+        // Left NaN when no frame recorded any (an in-process run moves nothing).
+        const auto median_p95 = [](const std::vector<double>& ms) {
+            const bool recorded = std::any_of(ms.begin(), ms.end(), [](double v) { return v > 0; });
+            return recorded ? MedianP95{percentile(ms, 50), percentile(ms, 95)} : MedianP95{};
+        };
+        summary.timing->transport = median_p95(c.transport_ms);
+        summary.timing->cpu = median_p95(c.cpu_ms);
     }
     if (c.peak_rss >= 0) summary.peak_rss_mb = static_cast<double>(c.peak_rss) / (1024.0 * 1024.0);
     for (const auto& [name, values] : c.input_values)

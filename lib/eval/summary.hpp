@@ -24,13 +24,20 @@ struct FrameRow {
     double compute_ms = kNaN;
 };
 
+struct MedianP95 {
+    double median = kNaN, p95 = kNaN; // ms
+};
+
 struct TimingSummary {
     std::size_t frames = 0;
     double mean_ms = kNaN, median_ms = kNaN, p95_ms = kNaN, max_ms = kNaN;
     double fps = kNaN;     // frames / total_s
     double total_s = kNaN; // sum of per-frame compute times
-    // Moving each frame to an external adapter and its answer back (NaN in process): median and p95, ms.
-    double transport_median_ms = kNaN, transport_p95_ms = kNaN;
+    // Moving each frame to an external adapter and its answer back (NaN in process).
+    MedianP95 transport;
+    // CPU time of the algorithm's process per frame, all its threads (NaN when not recorded): unlike the
+    // wall time it hardly grows when other work shares the cores.
+    MedianP95 cpu;
 };
 
 struct FailureCriteria {

@@ -22,7 +22,7 @@ namespace {
 constexpr int kFrames = 10;
 int frames_written = kFrames;
 double frame5_qw = 1;     // w of the estimate's quaternion at frame 5 (x = y = z = 0)
-bool transported = false; // frame f's timing also reports 2 (f + 1) ms of transport (an external run)
+bool transported = false; // frame f's timing also reports 3 (f + 1) ms of CPU, 2 (f + 1) ms of transport
 
 /// Camera 16x8: left half 0, right half 100 (brightness 50, contrast 50; Sobel x gives 4 x 100 on the
 /// two columns beside the edge: Tenengrad 2 x 8 x 400 / 128 = 50). Depth 4x2 with 2 of 8 pixels empty.
@@ -68,8 +68,9 @@ void write_test_stream(const std::string& path, bool finish) {
                     encode(PoseRecord{{{1.0 * f, 0, 0}, {0, 0, 0, 1}}, 0}));
             w.write(RecordType::EstimatedPose, meta(4),
                     encode(PoseRecord{{{1.0 * f, 0.1, 0}, {0, 0, 0, f == 5 ? frame5_qw : 1.0}}, 0}));
-            w.write(meta(4), Timing{(f + 1) * 1'000'000LL, 0, transported ? 2 * (f + 1) * 1'000'000LL : 0,
-                                    (f + 1) * 1024LL * 1024});
+            const std::int64_t ms = (f + 1) * 1'000'000LL;
+            w.write(meta(4),
+                    Timing{ms, transported ? 3 * ms : 0, transported ? 2 * ms : 0, (f + 1) * 1024LL * 1024});
             if (f == 8) w.write(meta(4), Event{EventKind::Crashed, "segfault"});
         }
         if (finish) w.finish();
@@ -108,6 +109,7 @@ TEST_CASE("stream mode: trajectory, timing, memory, input metrics, failure") {
     CHECK(t["total_s"].get<double>() == doctest::Approx(0.055));
     CHECK(t["fps"].get<double>() == doctest::Approx(10 / 0.055));
     CHECK_FALSE(t.contains("transport_ms")); // an in-process run moves nothing
+    CHECK_FALSE(t.contains("cpu_ms"));       // and this one recorded no CPU time
     CHECK(j["memory"]["peak_rss_mb"].get<double>() == doctest::Approx(10));
     const json& in = j["input_metrics"];
     CHECK(in["brightness"]["mean"].get<double>() == doctest::Approx(50));
@@ -147,7 +149,7 @@ TEST_CASE("stream mode: trajectory, timing, memory, input metrics, failure") {
     CHECK(json::parse(stuck.out)["failure"]["first_frame"] == 7); // frame 7 takes 8 ms
 }
 
-TEST_CASE("stream mode: an external run's transport time is summarised apart from its compute time") {
+TEST_CASE("stream mode: CPU and transport times are summarised apart from the compute (wall) time") {
     const std::string dir = test::temp_dir();
     transported = true;
     write_test_stream(dir + "/in.slf", true);
@@ -159,6 +161,9 @@ TEST_CASE("stream mode: an external run's transport time is summarised apart fro
     // Transport 2, 4, ..., 20 ms: median 11; p95 at rank 0.95 x 9 = 8.55 between 18 and 20: 19.1.
     CHECK(t["transport_ms"]["median"].get<double>() == doctest::Approx(11));
     CHECK(t["transport_ms"]["p95"].get<double>() == doctest::Approx(19.1));
+    // CPU 3, 6, ..., 30 ms (threads working in parallel): median 16.5; p95 27 + 0.55 x 3 = 28.65.
+    CHECK(t["cpu_ms"]["median"].get<double>() == doctest::Approx(16.5));
+    CHECK(t["cpu_ms"]["p95"].get<double>() == doctest::Approx(28.65));
     CHECK(t["compute_ms"]["median"].get<double>() == doctest::Approx(5.5)); // compute stays the wall time
     CHECK(t["total_s"].get<double>() == doctest::Approx(0.055));
 }
