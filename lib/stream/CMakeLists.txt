@@ -17,8 +17,9 @@ if(NOT SLAMFUSE_ADAPTER_ONLY)
   # OpenCV's image codecs only in the module slamfuse-image-codec.so (image_codec.hpp), loaded on the first
   # image file a reader decodes or the first encoded image record a stage needs pixels of (pixels.hpp).
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
-  slamfuse_add_module(image-codec image_codec.cpp)
-  target_link_libraries(slamfuse-image-codec PRIVATE opencv_core opencv_imgcodecs opencv_imgproc)
+  find_package(ZLIB REQUIRED)
+  slamfuse_add_module(image-codec image_codec.cpp png_chunks.cpp)
+  target_link_libraries(slamfuse-image-codec PRIVATE opencv_core opencv_imgcodecs opencv_imgproc ZLIB::ZLIB)
   target_include_directories(slamfuse-image-codec PRIVATE ${OpenCV_INCLUDE_DIRS})
   slamfuse_uses_module(slam_stream image-codec)
 endif()

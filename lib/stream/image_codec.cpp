@@ -3,6 +3,7 @@
 
 #include "modules/modules.hpp"
 #include "stream/opencv.hpp"
+#include "stream/png_chunks.hpp"
 
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
@@ -12,8 +13,18 @@ namespace slamfuse::stream {
 
 namespace {
 
+/// The message of the last failed read on this thread (the table returns C strings).
+thread_local std::string failure;
+
+/// The decoded image, or empty with `failure` set.
 cv::Mat read(std::span<const std::byte> file, int flags) {
+    failure = "unreadable image";
     if (file.empty()) return {};
+    if (is_png(file))
+        if (const auto error = png_chunk_error(file)) {
+            failure = "corrupt PNG: " + *error;
+            return {};
+        }
     try {
         const cv::Mat bytes(1, static_cast<int>(file.size()), CV_8U, const_cast<std::byte*>(file.data()));
         return cv::imdecode(bytes, flags);
@@ -39,7 +50,7 @@ const char* decode(std::span<const std::byte> file, PixelFormat format, DecodedI
                       : format == PixelFormat::Mono8 ? cv::IMREAD_GRAYSCALE
                                                      : cv::IMREAD_COLOR;
     cv::Mat mat = read(file, flags);
-    if (mat.empty()) return "unreadable image";
+    if (mat.empty()) return failure.c_str();
     if (sixteen && mat.type() != CV_16UC1) return "expected a 16-bit single-channel image";
     if (format == PixelFormat::Rgb8) cv::cvtColor(mat, mat, cv::COLOR_BGR2RGB);
     take(mat, format, out);
@@ -48,7 +59,7 @@ const char* decode(std::span<const std::byte> file, PixelFormat format, DecodedI
 
 const char* decode_any(std::span<const std::byte> file, DecodedImage& out) {
     cv::Mat mat = read(file, cv::IMREAD_UNCHANGED);
-    if (mat.empty()) return "unreadable image";
+    if (mat.empty()) return failure.c_str();
     if (mat.depth() == CV_16U) {
         if (mat.channels() != 1) cv::cvtColor(mat, mat, cv::COLOR_BGR2GRAY);
         take(mat, PixelFormat::Mono16, out);

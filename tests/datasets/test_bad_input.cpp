@@ -5,6 +5,8 @@
 #include <doctest/doctest.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 
 using namespace slamfuse;
 namespace fs = std::filesystem;
@@ -90,6 +92,44 @@ TEST_CASE("bad input: tum image that is not a PNG, records before it still arriv
     std::erase_if(info.out, [](char ch) { return ch == ' ' || ch == '\n'; }); // compact or pretty JSON alike
     CHECK(info.out.find("\"complete\":false") != std::string::npos);
     CHECK(info.out.find("\"frames\":5") != std::string::npos); // the five good frames went out
+}
+
+/// small_tum(5) with a sixth RGB frame (paired with the sixth depth) whose PNG is teddy's own ninth, changed
+/// by `damage` (the file's bytes in, the bytes to write out).
+std::string tum_with_damaged_png(const std::function<std::string(std::string)>& damage) {
+    const std::string dir = small_tum(5);
+    const std::string teddy = test::data_dir("tum/rgbd_dataset_freiburg3_teddy");
+    fs::create_directories(dir + "/rgbbad");
+    test::sh("head -n 9 " + teddy + "/depth.txt > " + dir + "/depth.txt");
+    const std::string line = test::sh("sed -n 9p " + teddy + "/rgb.txt").out; // "stamp rgb/NAME.png"
+    std::ifstream in(teddy + "/" + line.substr(line.find(' ') + 1, line.find('\n') - line.find(' ') - 1),
+                     std::ios::binary);
+    REQUIRE(in);
+    std::ofstream(dir + "/rgbbad/x.png", std::ios::binary)
+        << damage(std::string(std::istreambuf_iterator<char>(in), {}));
+    std::ofstream(dir + "/rgb.txt", std::ios::app) << line.substr(0, line.find(' ')) << " rgbbad/x.png\n";
+    return dir;
+}
+
+TEST_CASE("bad input: a real PNG with a flipped byte or cut short is one error line, not libpng's too") {
+    // A byte in the middle of the file lies in an IDAT chunk (the image data is nearly all of a PNG);
+    // flipping it breaks that chunk's CRC-32. libpng itself would print "libpng error: IDAT: CRC error".
+    const std::string flipped = tum_with_damaged_png([](std::string png) {
+        png[png.size() / 2] = static_cast<char>(~png[png.size() / 2]);
+        return png;
+    });
+    const Outcome crc = run_convert("tum " + flipped);
+    expect_failure(crc, "rgbbad/x.png: corrupt PNG: chunk IDAT at byte ");
+    CHECK(crc.err.find(": CRC mismatch") != std::string::npos);
+    CHECK(crc.err.find("libpng") == std::string::npos);
+
+    // Cut to its first 1000 bytes: the signature (8), IHDR (25), then at byte 33 the first IDAT chunk, of
+    // 8192 bytes of data (read off the file with a separate script), runs past the end.
+    const std::string cut = tum_with_damaged_png([](std::string png) { return png.substr(0, 1000); });
+    const Outcome short_file = run_convert("tum " + cut);
+    expect_failure(
+        short_file,
+        "rgbbad/x.png: corrupt PNG: chunk IDAT at byte 33 runs past the end of the file (1000 bytes)");
 }
 
 TEST_CASE("bad input: tum with no depth near any RGB image, and an unknown camera") {

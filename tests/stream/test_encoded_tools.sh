@@ -82,8 +82,9 @@ PY
 "$bin/slam-convert" info -i "$dir/bad.slf" >/dev/null || fail "info on a corrupt PNG payload"
 code=0 && "$bin/slam-eval" --json <"$dir/bad.slf" >/dev/null 2>"$dir/err" || code=$?
 [ "$code" = 3 ] || fail "slam-eval on a corrupt PNG: exit $code ($(cat "$dir/err"))"
-grep -q "slam-eval: error: PNG image payload cannot be decoded to rgb8: unreadable image (at byte $offset)" "$dir/err" ||
+grep -qE "slam-eval: error: PNG image payload cannot be decoded to rgb8: corrupt PNG: chunk IDAT at byte [0-9]+: CRC mismatch \(at byte $offset\)" "$dir/err" ||
     fail "slam-eval: $(cat "$dir/err")"
+[ "$(wc -l <"$dir/err")" = 1 ] || fail "slam-eval: one error line, not libpng's too: $(cat "$dir/err")"
 code=0 && cat "$dir/bad.slf" | "$bin/slam-run" orb -q >"$dir/part.slf" 2>"$dir/err" || code=$?
 [ "$code" = 3 ] || fail "slam-run on a corrupt PNG: exit $code ($(cat "$dir/err"))"
 grep -q "at byte $offset" "$dir/err" || fail "slam-run: $(cat "$dir/err")"
