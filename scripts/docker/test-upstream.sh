@@ -25,7 +25,15 @@ fails=0
 check() { # check NAME COMMAND...
   if "${@:2}"; then echo "ok    $1"; else echo "FAIL  $1"; fails=$((fails + 1)); fi
 }
-no_leftover() { [ -z "$(docker ps -aq --filter label=slamfuse.run)" ]; }
+# Containers of slam-run are named slamfuse-run-HOST-PID-RANDOM (lib/run/docker.cpp): one whose slam-run
+# has ended is left over. Runs of others on the same daemon (their slam-run alive) are not this test's.
+no_leftover() {
+  local name pid
+  for name in $(docker ps -a --filter label=slamfuse.run --format '{{.Names}}'); do
+    pid=${name%-*} && pid=${pid##*-}
+    kill -0 "$pid" 2> /dev/null || { echo "  left over: $name"; return 1; }
+  done
+}
 # complete OUT FRAMES: the stream is complete, with FRAMES online estimated poses and FRAMES timing records
 complete() {
   "$bin/slam-convert" info --json -i "$1" | python3 -c '
@@ -96,7 +104,7 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --quiet < "$dir/kitti.slf" > "$dir/crash.slf" 2> "$dir/crash.err" &
   local run=$! pid=""
   for _ in $(seq 1 100); do
-    box=$(docker ps -q --filter label=slamfuse.run | head -1)
+    box=$(docker ps -q --filter label=slamfuse.run --filter "name=-$run-" | head -1) # this run's own
     [ -n "$box" ] && pid=$(docker top "$box" -eo pid,args 2> /dev/null | awk '/slam-adapter/ && !/--idle/ {print $1; exit}')
     [ -n "$pid" ] && break
     sleep 0.1
