@@ -46,6 +46,8 @@ class RosBag final : public Reader {
     std::vector<PoseSample> poses(const std::string& topic) const override;
     CloudMessage cloud(const std::string& topic, std::size_t i) const override;
     ImageMessage image(const std::string& topic, std::size_t i) const override;
+    std::optional<CompressedImageMessage> compressed_image(const std::string& topic,
+                                                           std::size_t i) const override;
     ImuMessage imu(const std::string& topic, std::size_t i) const override;
     CameraInfoMessage camera_info(const std::string& topic, std::size_t i) const override;
     std::string frame_id(const std::string& topic, std::size_t i) const override;
@@ -182,6 +184,14 @@ ImageMessage RosBag::image(const std::string& name, std::size_t i) const {
     } catch (const std::invalid_argument& e) {
         throw BagError(path_ + ": topic " + name + ", message " + std::to_string(i) + ": " + e.what());
     }
+}
+
+std::optional<CompressedImageMessage> RosBag::compressed_image(const std::string& name, std::size_t i) const {
+    if (topic(name).type != "sensor_msgs/CompressedImage") return std::nullopt;
+    const auto m = get<sensor_msgs::CompressedImage>(name, i);
+    CompressedImageMessage out{to_ns(m->header.stamp), m->format, std::vector<std::byte>(m->data.size())};
+    std::memcpy(out.data.data(), m->data.data(), m->data.size());
+    return out;
 }
 
 ImuMessage RosBag::imu(const std::string& name, std::size_t i) const {

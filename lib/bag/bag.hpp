@@ -5,8 +5,10 @@
 // std::allocator<void>::rebind, gone in C++20), so this header and the files that decode messages keep to
 // C++17 and know nothing of lib/stream; bag/stream.hpp turns these structs into stream records.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,6 +48,13 @@ struct ImageMessage {
     std::uint32_t width = 0, height = 0;
     Encoding encoding = Encoding::Mono8;
     std::vector<std::uint8_t> pixels;
+};
+
+/// A CompressedImage message as it is: its format field ("png", "jpeg", ...) and the file's bytes.
+struct CompressedImageMessage {
+    std::int64_t stamp_ns = 0;
+    std::string format;
+    std::vector<std::byte> data;
 };
 
 /// One return in the sensor frame; time in seconds relative to the cloud's stamp.
@@ -116,6 +125,8 @@ class Bag {
     /// Message i of an Image (mono8, rgb8, bgr8, mono16, 16UC1 -> Depth16, 32FC1 -> Depth32F) or a
     /// CompressedImage (JPEG/PNG, decoded to Mono8, Bgr8 or Mono16) topic.
     ImageMessage image(const std::string& topic, std::size_t i) const;
+    /// Message i of a CompressedImage topic, not decoded; nothing for an Image topic.
+    std::optional<CompressedImageMessage> compressed_image(const std::string& topic, std::size_t i) const;
     /// Message i of an Imu topic (angular velocity, linear acceleration).
     ImuMessage imu(const std::string& topic, std::size_t i) const;
     /// Message i of a CameraInfo topic.

@@ -38,6 +38,9 @@ CloudMessage Bag::cloud(const std::string& topic, std::size_t i) const {
 ImageMessage Bag::image(const std::string& topic, std::size_t i) const {
     return reader_->image(topic, i);
 }
+std::optional<CompressedImageMessage> Bag::compressed_image(const std::string& topic, std::size_t i) const {
+    return reader_->compressed_image(topic, i);
+}
 ImuMessage Bag::imu(const std::string& topic, std::size_t i) const {
     return reader_->imu(topic, i);
 }

@@ -15,6 +15,8 @@ class Reader {
     virtual std::vector<PoseSample> poses(const std::string& topic) const = 0;
     virtual CloudMessage cloud(const std::string& topic, std::size_t i) const = 0;
     virtual ImageMessage image(const std::string& topic, std::size_t i) const = 0;
+    virtual std::optional<CompressedImageMessage> compressed_image(const std::string& topic,
+                                                                   std::size_t i) const = 0;
     virtual ImuMessage imu(const std::string& topic, std::size_t i) const = 0;
     virtual CameraInfoMessage camera_info(const std::string& topic, std::size_t i) const = 0;
     virtual std::string frame_id(const std::string& topic, std::size_t i) const = 0;

@@ -5,6 +5,7 @@
 #include "datasets/readers/rosbag/rosbag.hpp"
 #include "helpers.hpp"
 #include "sample_bag.hpp"
+#include "stream/pixels.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 using namespace slamfuse;
 using stream::RecordType;
@@ -160,6 +162,54 @@ TEST_CASE("depth images and a tf ground truth") {
     std::memcpy(&v, im.data + 2, 2);
     CHECK(v == 1004);
     CHECK(c.of(RecordType::GroundTruthPose, c.sensor("groundtruth").id).size() == 12);
+}
+
+TEST_CASE("keep-encoded: a CompressedImage topic goes in as its PNG bytes, decoded it has the bag's pixels") {
+    datasets::RosbagOptions o = generic();
+    o.topics.image = "/camera/compressed";
+    const auto convert = [&](bool keep_encoded) {
+        return test::convert([&](auto& ctx) {
+            ctx.keep_encoded = keep_encoded;
+            return datasets::convert_rosbag(o, ctx);
+        });
+    };
+    // The PNG sizes of the messages, read with Debian's python3-rosbag (nothing of slamfuse).
+    const test::Run sizes =
+        test::sh("/usr/bin/python3 -c 'import rosbag, sys\n"
+                 "for _, m, _ in rosbag.Bag(sys.argv[1]).read_messages([\"/camera/compressed\"]):"
+                 " print(len(m.data))' '" +
+                 sample_path() + "'");
+    REQUIRE_MESSAGE(sizes.exit_code == 0, sizes.err);
+    std::istringstream size_lines(sizes.out);
+    for (const bool keep : {false, true}) {
+        CAPTURE(keep);
+        const test::Converted c = convert(keep);
+        REQUIRE(c.complete);
+        const auto& cam = c.sensor("/camera/compressed");
+        CHECK(cam.format == stream::PixelFormat::Mono8);
+        const auto images = c.of(RecordType::Image, cam.id);
+        REQUIRE(images.size() == 5);
+        stream::PixelBuffer buffer;
+        for (int k = 0; k < 5; ++k) {
+            const stream::Image view = test::image_of(*images[std::size_t(k)]);
+            CHECK(images[std::size_t(k)]->meta.stamp_ns == test::kBagT0 + k * 100 * kMs + 10 * kMs);
+            if (keep) {
+                std::size_t png_size = 0;
+                size_lines >> png_size;
+                CHECK(view.encoding == stream::ImageEncoding::Png);
+                CHECK(view.encoded_size == png_size);
+            } else {
+                CHECK(view.encoding == stream::ImageEncoding::Raw);
+            }
+            // The sample's pixel (row r, column c) of message k is 10 k + 4 r + c.
+            const stream::Image im = stream::pixels(view, buffer, 0);
+            REQUIRE(im.width == 4);
+            REQUIRE(im.height == 3);
+            for (int r = 0; r < 3; ++r)
+                for (int col = 0; col < 4; ++col)
+                    CHECK(im.data[std::size_t(r) * im.stride + std::size_t(col)] == 10 * k + 4 * r + col);
+        }
+    }
 }
 
 TEST_CASE("newer-college and darpa-subt: default topics") {

@@ -37,10 +37,11 @@ void check_size(const std::string& path, std::uint32_t width, std::uint32_t heig
                            std::to_string(expected.height));
 }
 
-/// The file's bytes as an encoded record, when it is a PNG or JPEG; false (nothing written) otherwise.
-bool write_encoded(ConvertContext& out, stream::RecordType type, const stream::RecordMeta& meta,
-                   const std::string& path, const ImageShape& expected, double depth_scale) {
-    const std::vector<std::byte> file = read_bytes(path, "image");
+} // namespace
+
+bool write_encoded_image(ConvertContext& out, stream::RecordType type, const stream::RecordMeta& meta,
+                         const std::string& path, std::span<const std::byte> file, const ImageShape& expected,
+                         double depth_scale) {
     if (stream::sniff_encoding(file) == stream::ImageEncoding::Raw) return false;
     stream::EncodedHeader h;
     try {
@@ -61,8 +62,6 @@ bool write_encoded(ConvertContext& out, stream::RecordType type, const stream::R
     return true;
 }
 
-} // namespace
-
 ImageShape probe_image_any(const std::string& path) {
     const std::vector<std::byte> file = read_bytes(path, "image");
     stream::DecodedImage image;
@@ -77,7 +76,9 @@ ImageShape probe_image(const std::string& path, stream::PixelFormat format) {
 
 void write_image_file(ConvertContext& out, stream::RecordType type, const stream::RecordMeta& meta,
                       const std::string& path, const ImageShape& expected, double depth_scale) {
-    if (out.keep_encoded && write_encoded(out, type, meta, path, expected, depth_scale)) return;
+    if (out.keep_encoded &&
+        write_encoded_image(out, type, meta, path, read_bytes(path, "image"), expected, depth_scale))
+        return;
     const stream::DecodedImage image = decode(path, expected.format);
     check_size(path, image.width, image.height, expected);
     stream::Image view;

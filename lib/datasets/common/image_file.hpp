@@ -5,7 +5,9 @@
 #include "stream/records.hpp"
 #include "stream/writer.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
 namespace slamfuse::datasets {
@@ -27,6 +29,12 @@ ImageShape probe_image_any(const std::string& path);
 /// from the file's header without decoding it; a 16-bit format needs a 16-bit one-channel PNG).
 void write_image_file(ConvertContext& out, stream::RecordType type, const stream::RecordMeta& meta,
                       const std::string& path, const ImageShape& expected, double depth_scale = 0);
+
+/// An image file's bytes (`path` names them in errors) as an encoded record of `expected`'s shape (else
+/// DatasetError), its size read from the header; false, nothing written, when they are neither PNG nor JPEG.
+bool write_encoded_image(ConvertContext& out, stream::RecordType type, const stream::RecordMeta& meta,
+                         const std::string& path, std::span<const std::byte> file, const ImageShape& expected,
+                         double depth_scale = 0);
 
 /// Writes raw pixels (stream::pixels()) to a PNG file (Rgb8 is stored as a colour PNG, Depth16/Mono16 as
 /// 16-bit).

@@ -6,6 +6,7 @@
 #include "bag/trajectory.hpp"
 #include "datasets/common/files.hpp"
 #include "datasets/common/frame_timing.hpp"
+#include "datasets/common/image_file.hpp"
 #include "datasets/common/output.hpp"
 #include "datasets/common/sensors.hpp"
 #include "datasets/common/timed_files.hpp"
@@ -13,6 +14,7 @@
 #include "datasets/readers/extracted.hpp"
 #include "datasets/readers/rosbag/calibration.hpp"
 #include "datasets/readers/rosbag/topics.hpp"
+#include "stream/image_header.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -178,26 +180,54 @@ stream::SensorInfo imu_info(const BagPlan& p) {
         {.id = kTimedImu, .name = p.topics.imu, .rate_hz = rate_hz, .T_body_sensor = p.calib.T_body_imu});
 }
 
-/// Image message `at` as a record of frame `f`; every image must have the first one's shape.
-void write_image_message(stream::Writer& writer, const bag::Bag& b, const RosbagOptions& o,
+/// The pixel layout a PNG/JPEG decodes to as bag::decode_image does it (OpenCV's IMREAD_UNCHANGED):
+/// 8-bit gray Mono8, colour or palette Bgr8, 16-bit gray Mono16; nothing else is supported there.
+std::optional<bag::Encoding> decoded_encoding(const stream::EncodedHeader& h) {
+    if (h.channels == 1 && h.bit_depth <= 8) return bag::Encoding::Mono8;
+    if (h.channels == 3 && h.bit_depth == 8) return bag::Encoding::Bgr8;
+    if (h.channels == 1 && h.bit_depth == 16) return bag::Encoding::Mono16;
+    return std::nullopt;
+}
+
+/// Image message `at` as a record of frame `f`; every image must have the first one's shape. With
+/// keep_encoded a CompressedImage goes in as its file's bytes (an encoded record, not decoded).
+void write_image_message(ConvertContext& out, const bag::Bag& b, const RosbagOptions& o,
                          const std::string& topic, const bag::ImageMessage& first, std::size_t at,
                          std::uint64_t f) {
+    const std::string where = o.path + ": topic " + topic + ", message " + std::to_string(at);
+    const auto unlike_first = [&](std::uint32_t width, std::uint32_t height) {
+        return DatasetError(where + ": image is " + std::to_string(width) + "x" + std::to_string(height) +
+                            ", unlike the first image of the topic");
+    };
+    const stream::PixelFormat format = bag::to_stream(first.encoding);
+    const bool depth = format == stream::PixelFormat::Depth16 || format == stream::PixelFormat::Depth32F;
+    const stream::RecordType type = depth ? stream::RecordType::Depth : stream::RecordType::Image;
+    const double depth_scale = format == stream::PixelFormat::Depth16 ? 1000 : 0;
+    if (out.keep_encoded)
+        if (const auto c = b.compressed_image(topic, at);
+            c && stream::sniff_encoding(c->data) != stream::ImageEncoding::Raw) {
+            stream::EncodedHeader h;
+            try {
+                h = stream::read_encoded_header(c->data);
+            } catch (const std::invalid_argument& e) {
+                throw DatasetError(where + ": " + e.what());
+            }
+            if (decoded_encoding(h) != first.encoding) throw unlike_first(h.width, h.height);
+            write_encoded_image(out, type, stream::RecordMeta{kTimedCamera, f, c->stamp_ns}, where, c->data,
+                                {first.width, first.height, format}, depth_scale);
+            return;
+        }
     const bag::ImageMessage m = b.image(topic, at);
     if (m.width != first.width || m.height != first.height || m.encoding != first.encoding)
-        throw DatasetError(o.path + ": topic " + topic + ", message " + std::to_string(at) + ": image is " +
-                           std::to_string(m.width) + "x" + std::to_string(m.height) +
-                           ", unlike the first image of the topic");
+        throw unlike_first(m.width, m.height);
     stream::Image img;
     img.width = m.width;
     img.height = m.height;
-    img.format = bag::to_stream(m.encoding);
+    img.format = format;
     img.stride = m.width * bag::bytes_per_pixel(m.encoding);
-    img.depth_scale = img.format == stream::PixelFormat::Depth16 ? 1000 : 0;
+    img.depth_scale = depth_scale;
     img.data = m.pixels.data();
-    const bool depth =
-        img.format == stream::PixelFormat::Depth16 || img.format == stream::PixelFormat::Depth32F;
-    writer.write(depth ? stream::RecordType::Depth : stream::RecordType::Image,
-                 stream::RecordMeta{kTimedCamera, f, m.stamp_ns}, stream::encode(img));
+    out.writer.write(type, stream::RecordMeta{kTimedCamera, f, m.stamp_ns}, stream::encode(img));
 }
 
 ConvertReport convert_bag(const RosbagOptions& o, ConvertContext& out) {
@@ -228,7 +258,7 @@ ConvertReport convert_bag(const RosbagOptions& o, ConvertContext& out) {
     const auto write_data = [&](std::size_t i, std::uint64_t f, std::size_t n) {
         const std::size_t at = p.data[i].order[n];
         if (p.data[i].topic != lidar)
-            return write_image_message(out.writer, b, o, p.topics.image, first_image, at, f);
+            return write_image_message(out, b, o, p.topics.image, first_image, at, f);
         const bag::CloudMessage c = b.cloud(lidar, at);
         const std::vector<stream::Point> points = bag::to_stream(c.points);
         out.writer.write(stream::RecordMeta{kTimedLidar, f, c.stamp_ns}, stream::PointCloud{points});
