@@ -25,7 +25,22 @@ fails=0
 check() { # check NAME COMMAND...
   if "${@:2}"; then echo "ok    $1"; else echo "FAIL  $1"; fails=$((fails + 1)); fi
 }
-no_leftover() { [ -z "$(docker ps -aq --filter label=slamfuse.run)" ]; }
+# The daemon may be shared with other sessions' runs: only this script's own slam-runs (their containers are
+# named slamfuse-run-HOST-PID-RANDOM after slam-run's PID) are looked at, and only they are ever signalled.
+runs=()
+slam_run() { # slam-run ARGS..., its PID remembered
+  "$bin/slam-run" "$@" <&0 & # <&0: an asynchronous command would read /dev/null
+  local pid=$!
+  runs+=("$pid")
+  wait "$pid"
+}
+ours() { docker ps -q "$@" --filter "label=slamfuse.run" --filter "name=^/?slamfuse-run-.*-$run_pid-[0-9a-f]{16}$"; }
+no_leftover() {
+  local pid
+  for pid in "${runs[@]}"; do
+    [ -z "$(run_pid=$pid ours -a)" ] || return 1
+  done
+}
 # complete OUT FRAMES: the stream is complete, with FRAMES online estimated poses and FRAMES timing records
 complete() {
   "$bin/slam-convert" info --json -i "$1" | python3 -c '
@@ -49,7 +64,7 @@ sys.exit(0 if rmse <= float(sys.argv[2]) else 1)' "$align" "$max"
 }
 # run_ok NAME ALGORITHM IN OUT [slam-run args]
 run_ok() {
-  "$bin/slam-run" "$2" --image "slamfuse/$1" "${@:5}" --quiet < "$3" > "$4" 2> "$4.err" || { cat "$4.err"; return 1; }
+  slam_run "$2" --image "slamfuse/$1" "${@:5}" --quiet < "$3" > "$4" 2> "$4.err" || { cat "$4.err"; return 1; }
 }
 bound() { awk -v key="$2" '$1 == key {print $2}' "images/$1/bounds"; }
 event() { # event OUT KIND TEXT: slam-eval's failure is that event, its message has TEXT
@@ -65,9 +80,9 @@ expect_exit() { # expect_exit CODE TEXT COMMAND...: stderr has TEXT, exit CODE
   [ "$code" = "$1" ] && grep -qF "$2" "$dir/err" || { echo "  got exit $code: $(cat "$dir/err")"; return 1; }
 }
 
-system() { # system NAME ALGORITHM BEAMS [slam-run args]
-  local name=$1 algorithm=$2 beams=$3 fov=""
-  [ "$beams" = 64 ] && fov="--fov-up 2 --fov-down -24.8" # the HDL-64E's, as KITTI's
+system() { # [synth_fov="--fov-up U --fov-down D"] system NAME ALGORITHM BEAMS [slam-run args]
+  local name=$1 algorithm=$2 beams=$3 fov=${synth_fov:-}
+  [ -z "$fov" ] && [ "$beams" = 64 ] && fov="--fov-up 2 --fov-down -24.8" # the HDL-64E's, as KITTI's
   shift 3
   local args=("$@")
   docker image inspect "slamfuse/$name" > /dev/null 2>&1 || {
@@ -84,7 +99,7 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   check "  its container is removed" no_leftover
   "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames 100 --beams "$beams" $fov \
     --seed 3 -o "$dir/synth$beams.slf"
-  check "$name: a synthetic $beams-beam corridor (100 frames)" run_ok "$name" "$algorithm" "$dir/synth$beams.slf" "$dir/$name.synth.slf" "${args[@]}"
+  check "$name: a synthetic $beams-beam corridor (100 frames${fov:+, $fov})" run_ok "$name" "$algorithm" "$dir/synth$beams.slf" "$dir/$name.synth.slf" "${args[@]}"
   check "  a complete stream, a pose and a timing record for each of the 100 frames" complete "$dir/$name.synth.slf" 100
   if [ -n "$(bound "$name" synth_se3)" ]; then
     check "  ATE after SE(3) within its bound" ate "$dir/$name.synth.slf" se3 "$(bound "$name" synth_se3)"
@@ -95,8 +110,9 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   # Faults, as for built-ins: a crash (exit 4, the signal named), a hang (exit 4), a missing image (exit 5).
   "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --quiet < "$dir/kitti.slf" > "$dir/crash.slf" 2> "$dir/crash.err" &
   local run=$! pid=""
+  runs+=("$run")
   for _ in $(seq 1 100); do
-    box=$(docker ps -q --filter label=slamfuse.run | head -1)
+    box=$(run_pid=$run ours | head -1)
     [ -n "$box" ] && pid=$(docker top "$box" -eo pid,args 2> /dev/null | awk '/slam-adapter/ && !/--idle/ {print $1; exit}')
     [ -n "$pid" ] && break
     sleep 0.1
@@ -109,17 +125,35 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   check "  a complete stream with the input and the failure event" event "$dir/crash.slf" crashed "SIGSEGV"
   check "  its container is removed" no_leftover
   check "$name: a hang (--frame-timeout 0.005): exit 4" expect_exit 4 "no answer within" \
-    "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --frame-timeout 0.005 --quiet -i "$dir/kitti.slf" -o "$dir/hang.slf"
+    slam_run "$algorithm" --image "slamfuse/$name" "${args[@]}" --frame-timeout 0.005 --quiet -i "$dir/kitti.slf" -o "$dir/hang.slf"
   check "  a complete stream with the timeout event" event "$dir/hang.slf" timeout "no answer within"
   check "  its container is removed" no_leftover
   check "$name: a missing image: exit 5" expect_exit 5 "no image 'slamfuse/$name:no-such-tag'" \
-    "$bin/slam-run" "$algorithm" --image "slamfuse/$name:no-such-tag" --quiet -i "$dir/kitti.slf" -o "$dir/missing.slf"
+    slam_run "$algorithm" --image "slamfuse/$name:no-such-tag" --quiet -i "$dir/kitti.slf" -o "$dir/missing.slf"
+}
+
+# ATE after SE(3) (m) of OUT against the truth at each stamp + OFFSET s (interpolated: the synthetic truth
+# is smooth), e.g. ate_at out.slf 0.1: the estimate taken as the truth 0.1 s after its stamp.
+ate_at() {
+  "$bin/slam-eval" --json --align se3 --associate interpolate --t-offset="$2" -i "$1" 2> /dev/null |
+    python3 -c 'import json, sys; print(json.load(sys.stdin)["ape"]["trans"]["rmse"])'
+}
+# best_offset OUT WANT: of the offsets -0.1, 0, 0.1 s, the truth at stamp + WANT fits OUT best.
+best_offset() {
+  python3 - "$2" "$(ate_at "$1" -0.1)" "$(ate_at "$1" 0)" "$(ate_at "$1" 0.1)" <<'PY'
+import sys
+want, ates = float(sys.argv[1]), dict(zip((-0.1, 0.0, 0.1), map(float, sys.argv[2:5])))
+print("  ATE after SE(3) against the truth at stamp + -0.1 / 0 / +0.1 s:", " / ".join(f"{a:.3f}" for a in ates.values()), "m")
+sys.exit(0 if min(ates, key=ates.get) == want else 1)
+PY
 }
 
 # kiss-icp: single-threaded (bit-reproducible). Its pose moved to the record's stamp is nearer the OXTS
-# ground truth at that stamp than upstream's own pose (the sweep's end, ~50 ms later), unaligned.
+# ground truth at that stamp than upstream's own pose (the sweep's end, ~50 ms later), unaligned. The
+# synthetic corridor without ground returns (beams 0 to +15 deg): on a flat ground upstream's point-to-point
+# ICP locks onto the scan rings and stays put (images/kiss-icp/README.md, "Flat ground").
 kiss_icp() {
-  system kiss-icp kiss-icp 64 --param max_num_threads=1
+  synth_fov="--fov-up 15 --fov-down 0" system kiss-icp kiss-icp 64 --param max_num_threads=1
   run_ok kiss-icp kiss-icp "$dir/kitti.slf" "$dir/kiss-end.slf" --param max_num_threads=1 --param pose_time=end
   check "kiss-icp: pose_time=stamp is nearer the truth than upstream's end-of-sweep pose" python3 - \
     "$("$bin/slam-eval" --json --align none --associate nearest --max-dt 0.03 -i "$dir/kiss-icp.kitti.slf" 2> /dev/null)" \
@@ -129,6 +163,9 @@ stamp, end = (json.loads(a)["ape"]["trans"]["rmse"] for a in sys.argv[1:3])
 print(f"  unaligned ATE: {stamp:.3f} m at the stamp, {end:.3f} m at the end of the sweep")
 sys.exit(0 if stamp < 0.8 * end else 1)
 PY
+  run_ok kiss-icp kiss-icp "$dir/synth64.slf" "$dir/kiss-synth-end.slf" --param max_num_threads=1 --param pose_time=end
+  check "kiss-icp: on the synthetic corridor (truth at every instant) its pose is the stamp's" best_offset "$dir/kiss-icp.synth.slf" 0
+  check "  and pose_time=end's is the sweep's end, 0.1 s later" best_offset "$dir/kiss-synth-end.slf" 0.1
 }
 
 # floam: deterministic (one thread: Ceres is run single-threaded by upstream), on a 16-beam corridor.
