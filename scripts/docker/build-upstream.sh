@@ -6,7 +6,7 @@
 #   ../shared/upstream) with its sha256 checked; where the archive is not there, a clone of the repository
 #   at the pinned commit (git checks the commit's hash), archived under the same name;
 # - slamfuse/: the sources of slamfuse's adapter package (cmake -DSLAMFUSE_ADAPTER_ONLY=ON);
-# - the folder's own files.
+# - the folder's own files, and what its context.sh adds (run with the context folder, when there is one).
 # The base debian:bookworm comes from scripts/docker/base-image.sh; `docker build --network host` lets
 # apt-get inside the build reach Debian's archive without a bridge. Layers are cached by the daemon.
 # Usage: scripts/docker/build-upstream.sh NAME   (the daemon: scripts/docker/host.sh)
@@ -46,6 +46,8 @@ while read -r archive sha256 repository commit; do
     rm -rf "$clone"
   fi
 done < "$recipe/sources"
+# A recipe's own additions to the context (data, a user's file): images/NAME/context.sh CONTEXT.
+[ ! -x "$recipe/context.sh" ] || "$recipe/context.sh" "$context"
 cp -r CMakeLists.txt cmake "$context/slamfuse/"
 cp -r lib/errors lib/stream lib/modules lib/algorithm lib/run lib/version.hpp.in "$context/slamfuse/lib/"
 base_log=$(mktemp)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make test-upstream`: third-party systems in their own images (images/NAME/), driven by slam-run --image
-# exactly as a user drives them, on the KITTI raw slice and on a synthetic LiDAR sequence of the matching
-# sensor. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
+# exactly as a user drives them: the LiDAR systems on the KITTI raw slice and on a synthetic LiDAR sequence
+# of the matching sensor, ORB-SLAM2 on the TUM fr3/teddy slice (RGB-D, mono) and a synthetic RGB-D loop. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
 # accuracy bounds of images/NAME/bounds (derived in its README), and the container removed after the run,
 # also after a failure. Then the faults: a crash inside the container (SIGSEGV sent to the adapter), a
 # hang (--frame-timeout shorter than a frame's work) and a missing image give the events and exit codes
@@ -19,7 +19,6 @@ dir=$(mktemp -d /tmp/slamfuse-upstream.XXXXXX)
 trap 'rm -rf "$dir"' EXIT
 kitti="$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync"
 [ -d "$kitti" ] || { echo "test-upstream: the KITTI raw slice is not in $data (SLAM_DATA)" >&2; exit 1; }
-"$bin/slam-convert" kitti --no-images "$kitti" -o "$dir/kitti.slf"
 
 fails=0
 check() { # check NAME COMMAND...
@@ -65,35 +64,46 @@ expect_exit() { # expect_exit CODE TEXT COMMAND...: stderr has TEXT, exit CODE
   [ "$code" = "$1" ] && grep -qF "$2" "$dir/err" || { echo "  got exit $code: $(cat "$dir/err")"; return 1; }
 }
 
-system() { # system NAME ALGORITHM BEAMS [slam-run args]
-  local name=$1 algorithm=$2 beams=$3 fov=""
-  [ "$beams" = 64 ] && fov="--fov-up 2 --fov-down -24.8" # the HDL-64E's, as KITTI's
-  shift 3
-  local args=("$@")
-  docker image inspect "slamfuse/$name" > /dev/null 2>&1 || {
-    echo "FAIL  slamfuse/$name is not built (make image-$name)"
-    fails=$((fails + 1))
-    return
-  }
-  echo "== $name ($algorithm) in slamfuse/$name"
-  check "$name: the KITTI raw slice through --image" run_ok "$name" "$algorithm" "$dir/kitti.slf" "$dir/$name.kitti.slf" "${args[@]}"
-  check "  a complete stream, a pose and a timing record for each of the 40 frames" complete "$dir/$name.kitti.slf" 40
-  check "  ATE after SE(3) within its bound" ate "$dir/$name.kitti.slf" se3 "$(bound "$name" kitti_se3)" --associate nearest --max-dt 0.03
-  check "  ATE unaligned within its bound" ate "$dir/$name.kitti.slf" none "$(bound "$name" kitti_none)" --associate nearest --max-dt 0.03
-  check "  slam-eval reports the transport to the container and back" bash -c "'$bin/slam-eval' --json -i '$dir/$name.kitti.slf' 2> /dev/null | python3 -c 'import json, sys; t = json.load(sys.stdin)[\"timing\"][\"transport_ms\"]; print(\"  transport ms/frame: median\", t[\"median\"]); sys.exit(0 if t[\"median\"] > 0 else 1)'"
-  check "  its container is removed" no_leftover
-  "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames 100 --beams "$beams" $fov \
-    --seed 3 -o "$dir/synth$beams.slf"
-  check "$name: a synthetic $beams-beam corridor (100 frames)" run_ok "$name" "$algorithm" "$dir/synth$beams.slf" "$dir/$name.synth.slf" "${args[@]}"
-  check "  a complete stream, a pose and a timing record for each of the 100 frames" complete "$dir/$name.synth.slf" 100
-  if [ -n "$(bound "$name" synth_se3)" ]; then
-    check "  ATE after SE(3) within its bound" ate "$dir/$name.synth.slf" se3 "$(bound "$name" synth_se3)"
-  else
-    echo "note    no accuracy bound on the synthetic corridor: images/$name/README.md says why"
-    ate "$dir/$name.synth.slf" se3 1e9 || true
+# The per-system settings the helpers below read: run_args (slam-run's, e.g. --param), eval_args
+# (slam-eval's association with the ground truth).
+run_args=()
+eval_args=()
+built() { # built NAME: the image exists
+  docker image inspect "slamfuse/$1" > /dev/null 2>&1 && return
+  echo "FAIL  slamfuse/$1 is not built (make image-$1)"
+  fails=$((fails + 1))
+  return 1
+}
+# sequence NAME ALGORITHM KEY IN FRAMES TITLE: IN through --image; a complete stream with a pose and a timing
+# record a frame, the ATE bounds KEY_se3, KEY_none, KEY_sim3 of images/NAME/bounds (those there are), and
+# the container removed. The output: $dir/NAME.KEY.slf.
+sequence() {
+  local name=$1 algorithm=$2 key=$3 in=$4 frames=$5 title=$6 out="$dir/$1.$3.slf" align bounded=""
+  check "$name: $title through --image" run_ok "$name" "$algorithm" "$in" "$out" "${run_args[@]}"
+  check "  a complete stream, a pose and a timing record for each of the $frames frames" complete "$out" "$frames"
+  for align in se3 none sim3; do
+    [ -n "$(bound "$name" "${key}_$align")" ] || continue
+    bounded=1
+    check "  ATE ($align) within its bound" ate "$out" "$align" "$(bound "$name" "${key}_$align")" "${eval_args[@]}"
+  done
+  if [ -z "$bounded" ]; then
+    echo "note    no accuracy bound on $title: images/$name/README.md says why"
+    ate "$out" se3 1e9 "${eval_args[@]}" || true
   fi
-  # Faults, as for built-ins: a crash (exit 4, the signal named), a hang (exit 4), a missing image (exit 5).
-  "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --quiet < "$dir/kitti.slf" > "$dir/crash.slf" 2> "$dir/crash.err" &
+  check "  its container is removed" no_leftover
+}
+transport() { # transport OUT: slam-eval reports the transport to the container and back
+  "$bin/slam-eval" --json -i "$1" 2> /dev/null | python3 -c '
+import json, sys
+t = json.load(sys.stdin)["timing"]["transport_ms"]
+print("  transport ms/frame: median", t["median"])
+sys.exit(0 if t["median"] > 0 else 1)'
+}
+# faults NAME ALGORITHM IN, as for built-ins: a crash (exit 4, the signal named), a hang (exit 4), a
+# missing image (exit 5), each with a complete output stream. IN must take the adapter a few seconds.
+faults() {
+  local name=$1 algorithm=$2 in=$3
+  "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${run_args[@]}" --quiet < "$in" > "$dir/crash.slf" 2> "$dir/crash.err" &
   local run=$! pid=""
   for _ in $(seq 1 100); do
     box=$(docker ps -q --filter label=slamfuse.run | head -1)
@@ -109,17 +119,36 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   check "  a complete stream with the input and the failure event" event "$dir/crash.slf" crashed "SIGSEGV"
   check "  its container is removed" no_leftover
   check "$name: a hang (--frame-timeout 0.005): exit 4" expect_exit 4 "no answer within" \
-    "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --frame-timeout 0.005 --quiet -i "$dir/kitti.slf" -o "$dir/hang.slf"
+    "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${run_args[@]}" --frame-timeout 0.005 --quiet -i "$in" -o "$dir/hang.slf"
   check "  a complete stream with the timeout event" event "$dir/hang.slf" timeout "no answer within"
   check "  its container is removed" no_leftover
   check "$name: a missing image: exit 5" expect_exit 5 "no image 'slamfuse/$name:no-such-tag'" \
-    "$bin/slam-run" "$algorithm" --image "slamfuse/$name:no-such-tag" --quiet -i "$dir/kitti.slf" -o "$dir/missing.slf"
+    "$bin/slam-run" "$algorithm" --image "slamfuse/$name:no-such-tag" --quiet -i "$in" -o "$dir/missing.slf"
+}
+
+# lidar NAME ALGORITHM BEAMS [slam-run args]: the KITTI raw slice, a synthetic corridor of BEAMS beams, faults.
+lidar() {
+  local name=$1 algorithm=$2 beams=$3 fov=""
+  [ "$beams" = 64 ] && fov="--fov-up 2 --fov-down -24.8" # the HDL-64E's, as KITTI's
+  shift 3
+  run_args=("$@")
+  built "$name" || return 0
+  echo "== $name ($algorithm) in slamfuse/$name"
+  [ -f "$dir/kitti.slf" ] || "$bin/slam-convert" kitti --no-images "$kitti" -o "$dir/kitti.slf"
+  eval_args=(--associate nearest --max-dt 0.03)
+  sequence "$name" "$algorithm" kitti "$dir/kitti.slf" 40 "the KITTI raw slice"
+  check "  slam-eval reports the transport to the container and back" transport "$dir/$name.kitti.slf"
+  "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames 100 --beams "$beams" $fov \
+    --seed 3 -o "$dir/synth$beams.slf"
+  eval_args=()
+  sequence "$name" "$algorithm" synth "$dir/synth$beams.slf" 100 "a synthetic $beams-beam corridor (100 frames)"
+  faults "$name" "$algorithm" "$dir/kitti.slf"
 }
 
 # kiss-icp: single-threaded (bit-reproducible). Its pose moved to the record's stamp is nearer the OXTS
 # ground truth at that stamp than upstream's own pose (the sweep's end, ~50 ms later), unaligned.
 kiss_icp() {
-  system kiss-icp kiss-icp 64 --param max_num_threads=1
+  lidar kiss-icp kiss-icp 64 --param max_num_threads=1
   run_ok kiss-icp kiss-icp "$dir/kitti.slf" "$dir/kiss-end.slf" --param max_num_threads=1 --param pose_time=end
   check "kiss-icp: pose_time=stamp is nearer the truth than upstream's end-of-sweep pose" python3 - \
     "$("$bin/slam-eval" --json --align none --associate nearest --max-dt 0.03 -i "$dir/kiss-icp.kitti.slf" 2> /dev/null)" \
@@ -132,12 +161,31 @@ PY
 }
 
 # floam: deterministic (one thread: Ceres is run single-threaded by upstream), on a 16-beam corridor.
-floam() { system floam floam 16; }
+floam() { lidar floam floam 16; }
+
+# orb-slam2 (multi-threaded: local mapping and loop closing run beside tracking, so runs differ a little):
+# RGB-D on the TUM fr3/teddy slice and on a synthetic RGB-D loop, monocular on teddy (ATE after Sim(3)).
+orb_slam2() {
+  built orb-slam2 || return 0
+  echo "== orb-slam2 (orb-slam2) in slamfuse/orb-slam2"
+  "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" -o "$dir/teddy.slf"
+  "$bin/slam-convert" synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3 \
+    -o "$dir/synth-rgbd.slf"
+  run_args=()
+  eval_args=()
+  sequence orb-slam2 orb-slam2 teddy "$dir/teddy.slf" 157 "TUM fr3/teddy, RGB-D"
+  sequence orb-slam2 orb-slam2 synth "$dir/synth-rgbd.slf" 100 "a synthetic RGB-D loop (100 frames)"
+  run_args=(--param mode=mono)
+  sequence orb-slam2 orb-slam2 teddy_mono "$dir/teddy.slf" "$(bound orb-slam2 teddy_mono_frames)" "TUM fr3/teddy, monocular"
+  run_args=()
+  faults orb-slam2 orb-slam2 "$dir/teddy.slf"
+}
 
 for name in "$@"; do
   case "$name" in
   kiss-icp) kiss_icp ;;
   floam) floam ;;
+  orb-slam2) orb_slam2 ;;
   *) echo "FAIL  no test for $name"; fails=$((fails + 1)) ;;
   esac
 done
