@@ -10,14 +10,18 @@ RUN apt-get update && apt-get install -y --no-install-recommends \
       nlohmann-json3-dev \
     && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
-# Pangolin: only its libraries (ORB-SLAM2's viewer code links against them; the adapter runs no viewer).
+# Pangolin: only its libraries (ORB-SLAM2's viewer code links against them; the adapter runs no viewer),
+# with GLVND's libOpenGL that its CMake asks for.
 COPY upstream/pangolin-2e86fc0.tar.gz upstream/
-RUN tar xzf upstream/pangolin-2e86fc0.tar.gz \
+RUN apt-get update && apt-get install -y --no-install-recommends libopengl-dev \
+    && rm -rf /var/lib/apt/lists/* \
+    && tar xzf upstream/pangolin-2e86fc0.tar.gz \
     && cmake -S pangolin-2e86fc0 -B pangolin-build -DCMAKE_BUILD_TYPE=Release -DBUILD_EXAMPLES=OFF \
       -DBUILD_TOOLS=OFF -DBUILD_PANGOLIN_PYTHON=OFF > /dev/null \
     && cmake --build pangolin-build -j"$(nproc)" && cmake --install pangolin-build > /dev/null \
     && ldconfig && rm -rf pangolin-*
-# ORB-SLAM2 in /opt/orb-slam2 (its CMake puts the libraries in lib/ of the source tree), patched: patches/.
+# ORB-SLAM2 in /opt/orb-slam2 (its CMake puts the libraries in lib/ of the source tree), patched: patches/;
+# make -k: a failing build logs every compile error at once.
 COPY upstream/orb-slam2-f2e6f51.tar.gz upstream/
 COPY patches/ patches/
 RUN tar xzf upstream/orb-slam2-f2e6f51.tar.gz && mv orb-slam2-f2e6f51 /opt/orb-slam2 \
@@ -26,10 +30,9 @@ RUN tar xzf upstream/orb-slam2-f2e6f51.tar.gz && mv orb-slam2-f2e6f51 /opt/orb-s
     && cmake -S Thirdparty/DBoW2 -B Thirdparty/DBoW2/build -DCMAKE_BUILD_TYPE=Release > /dev/null \
     && cmake --build Thirdparty/DBoW2/build -j"$(nproc)" \
     && cmake -S Thirdparty/g2o -B Thirdparty/g2o/build -DCMAKE_BUILD_TYPE=Release > /dev/null \
-    && cmake --build Thirdparty/g2o/build -j"$(nproc)" \
-    && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null \
-    && cmake --build build --target ORB_SLAM2 -j"$(nproc)" \
-    && rm -rf build Thirdparty/*/build
+    && cmake --build Thirdparty/g2o/build -j"$(nproc)" && rm -rf Thirdparty/*/build
+RUN cd /opt/orb-slam2 && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null \
+    && cmake --build build --target ORB_SLAM2 -j"$(nproc)" -- -k && rm -rf build
 ENV LD_LIBRARY_PATH=/opt/orb-slam2/lib:/opt/orb-slam2/Thirdparty/DBoW2/lib:/opt/orb-slam2/Thirdparty/g2o/lib
 # The vocabulary: vocabulary/ORBvoc.txt when the build was given one (ORB_VOCABULARY, context.sh), else
 # one trained here on training/ by vocabulary/train_vocabulary.cpp (k 10, L 4; README: not upstream's).

@@ -25,16 +25,17 @@ check() { # check NAME COMMAND...
   if "${@:2}"; then echo "ok    $1"; else echo "FAIL  $1"; fails=$((fails + 1)); fi
 }
 no_leftover() { [ -z "$(docker ps -aq --filter label=slamfuse.run)" ]; }
-# complete OUT FRAMES: the stream is complete, with FRAMES online estimated poses and FRAMES timing records
+# complete OUT FRAMES [POSES]: the stream is complete, with FRAMES timing records and at least POSES
+# (default FRAMES) estimated poses, online and final
 complete() {
   "$bin/slam-convert" info --json -i "$1" | python3 -c '
 import json, sys
 counts = {c["type"]: c["records"] for c in json.load(sys.stdin)["counts"]}
-want = int(sys.argv[1])
+want, want_poses = int(sys.argv[1]), int(sys.argv[2])
 poses, timings = counts.get("estimated-pose", 0), counts.get("timing", 0)
-ok = poses >= want and timings == want
+ok = poses >= want_poses and timings == want
 print(f"  {poses} estimated poses (online and final), {timings} timing records, {want} frames")
-sys.exit(0 if ok else 1)' "$2"
+sys.exit(0 if ok else 1)' "$2" "${3:-$2}"
 }
 # ate OUT ALIGN MAX [slam-eval args]: APE RMSE (m) after ALIGN within MAX
 ate() {
@@ -65,9 +66,11 @@ expect_exit() { # expect_exit CODE TEXT COMMAND...: stderr has TEXT, exit CODE
 }
 
 # The per-system settings the helpers below read: run_args (slam-run's, e.g. --param), eval_args
-# (slam-eval's association with the ground truth).
+# (slam-eval's association with the ground truth), min_poses (fewer poses than frames expected: a
+# monocular system's initialisation; empty: a pose a frame).
 run_args=()
 eval_args=()
+min_poses=""
 built() { # built NAME: the image exists
   docker image inspect "slamfuse/$1" > /dev/null 2>&1 && return
   echo "FAIL  slamfuse/$1 is not built (make image-$1)"
@@ -80,7 +83,12 @@ built() { # built NAME: the image exists
 sequence() {
   local name=$1 algorithm=$2 key=$3 in=$4 frames=$5 title=$6 out="$dir/$1.$3.slf" align bounded=""
   check "$name: $title through --image" run_ok "$name" "$algorithm" "$in" "$out" "${run_args[@]}"
-  check "  a complete stream, a pose and a timing record for each of the $frames frames" complete "$out" "$frames"
+  if [ -z "$min_poses" ]; then
+    check "  a complete stream, a pose and a timing record for each of the $frames frames" complete "$out" "$frames"
+  else
+    check "  a complete stream, a timing record for each of the $frames frames, $min_poses poses or more" \
+      complete "$out" "$frames" "$min_poses"
+  fi
   for align in se3 none sim3; do
     [ -n "$(bound "$name" "${key}_$align")" ] || continue
     bounded=1
@@ -176,8 +184,10 @@ orb_slam2() {
   sequence orb-slam2 orb-slam2 teddy "$dir/teddy.slf" 157 "TUM fr3/teddy, RGB-D"
   sequence orb-slam2 orb-slam2 synth "$dir/synth-rgbd.slf" 100 "a synthetic RGB-D loop (100 frames)"
   run_args=(--param mode=mono)
-  sequence orb-slam2 orb-slam2 teddy_mono "$dir/teddy.slf" "$(bound orb-slam2 teddy_mono_frames)" "TUM fr3/teddy, monocular"
+  min_poses=$(bound orb-slam2 teddy_mono_poses)
+  sequence orb-slam2 orb-slam2 teddy_mono "$dir/teddy.slf" 157 "TUM fr3/teddy, monocular"
   run_args=()
+  min_poses=""
   faults orb-slam2 orb-slam2 "$dir/teddy.slf"
 }
 
