@@ -35,7 +35,8 @@ RUN cd /opt/orb-slam2 && cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/n
     && cmake --build build --target ORB_SLAM2 -j"$(nproc)" -- -k && rm -rf build
 ENV LD_LIBRARY_PATH=/opt/orb-slam2/lib:/opt/orb-slam2/Thirdparty/DBoW2/lib:/opt/orb-slam2/Thirdparty/g2o/lib
 # The vocabulary: vocabulary/ORBvoc.txt when the build was given one (ORB_VOCABULARY, context.sh), else
-# one trained here on training/ by vocabulary/train_vocabulary.cpp (k 10, L 4; README: not upstream's).
+# one trained here on training/ by vocabulary/train_vocabulary.cpp (k 10, L 6 as upstream: its BoW matching
+# indexes features 4 levels above the leaves; README: not upstream's vocabulary).
 COPY vocabulary/ vocabulary/
 COPY training/ training/
 RUN cmake -S vocabulary -B vocabulary-build -DCMAKE_BUILD_TYPE=Release > /dev/null \
@@ -46,7 +47,7 @@ RUN cmake -S vocabulary -B vocabulary-build -DCMAKE_BUILD_TYPE=Release > /dev/nu
          cp vocabulary/ORBvoc.txt /opt/orb-slam2/Vocabulary/ORBvoc.txt \
          && echo "given to the image build (ORB_VOCABULARY)" > /opt/orb-slam2/Vocabulary/ORIGIN; \
        else \
-         orb-slam2-train-vocabulary /opt/orb-slam2/Vocabulary/ORBvoc.txt 10 4 training/*.png \
+         orb-slam2-train-vocabulary /opt/orb-slam2/Vocabulary/ORBvoc.txt 10 6 training/*.png \
            2> /opt/orb-slam2/Vocabulary/ORIGIN \
          && cat /opt/orb-slam2/Vocabulary/ORIGIN; \
        fi \

@@ -52,7 +52,8 @@ struct Config {
     int levels = 8;                  // ORBextractor.nLevels
     int ini_fast = 20, min_fast = 7; // ORBextractor.iniThFAST, minThFAST
     double rgbd_bf = 40.0;           // Camera.bf of RGB-D (upstream's TUM files): fx times a virtual baseline
-    std::optional<double> th_depth;  // ThDepth (close points: nearer than it in baselines); auto: 40, 35 stereo
+    std::optional<double>
+        th_depth; // ThDepth (close points: nearer than it in baselines); auto: 40, 35 stereo
 };
 
 /// cv::Mat (CV_32F or CV_64F, 4x4) as an isometry.
@@ -61,7 +62,8 @@ Eigen::Isometry3d to_isometry(const cv::Mat& T) {
     T.convertTo(d, CV_64F);
     Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) out.matrix()(r, c) = d.at<double>(r, c);
+        for (int c = 0; c < 4; ++c)
+            out.matrix()(r, c) = d.at<double>(r, c);
     return out;
 }
 
@@ -120,7 +122,8 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
     explicit OrbSlam2Adapter(Config config) : config_(std::move(config)) {}
 
     ~OrbSlam2Adapter() override {
-        if (!settings_.empty()) std::filesystem::remove(settings_);
+        std::error_code ignored;
+        if (!settings_.empty()) std::filesystem::remove(settings_, ignored);
     }
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
@@ -132,7 +135,8 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
         const stream::SensorInfo *depth = nullptr, *pair = nullptr, *first_camera = nullptr;
         for (const auto& [id, s] : sensors) {
             if (s.kind == stream::SensorKind::Camera && !first_camera) first_camera = &s;
-            if (s.kind == stream::SensorKind::Depth && !depth && s.members.size() == 1 && camera(s.members[0]))
+            if (s.kind == stream::SensorKind::Depth && !depth && s.members.size() == 1 &&
+                camera(s.members[0]))
                 depth = &s;
             if (s.kind == stream::SensorKind::StereoPair && !pair && s.members.size() == 2 &&
                 camera(s.members[0]) && camera(s.members[1]))
@@ -227,8 +231,8 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
         auto reference = tracker.mlpReferences.begin();
         auto time = tracker.mlFrameTimes.begin();
         auto was_lost = tracker.mlbLost.begin();
-        for (auto relative = tracker.mlRelativeFramePoses.begin(); relative != tracker.mlRelativeFramePoses.end();
-             ++relative, ++reference, ++time, ++was_lost) {
+        for (auto relative = tracker.mlRelativeFramePoses.begin();
+             relative != tracker.mlRelativeFramePoses.end(); ++relative, ++reference, ++time, ++was_lost) {
             if (*was_lost) continue;
             ORB_SLAM2::KeyFrame* keyframe = *reference;
             cv::Mat Trw = cv::Mat::eye(4, 4, CV_32F);
@@ -273,20 +277,24 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
         cv::Vec3d t;
         for (int r = 0; r < 3; ++r) {
             t[r] = T_rl.translation()[r];
-            for (int c = 0; c < 3; ++c) R(r, c) = T_rl.linear()(r, c);
+            for (int c = 0; c < 3; ++c)
+                R(r, c) = T_rl.linear()(r, c);
         }
         const cv::Size size(static_cast<int>(left.width), static_cast<int>(left.height));
         cv::Mat R1, R2, P1, P2, Q;
         cv::stereoRectify(Kl, dl, Kr, dr, size, R, t, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0);
         cv::initUndistortRectifyMap(Kl, dl, R1, P1.colRange(0, 3), size, CV_32F, map_left_[0], map_left_[1]);
-        cv::initUndistortRectifyMap(Kr, dr, R2, P2.colRange(0, 3), size, CV_32F, map_right_[0], map_right_[1]);
+        cv::initUndistortRectifyMap(Kr, dr, R2, P2.colRange(0, 3), size, CV_32F, map_right_[0],
+                                    map_right_[1]);
         for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) s.K(r, c) = P1.at<double>(r, c);
+            for (int c = 0; c < 3; ++c)
+                s.K(r, c) = P1.at<double>(r, c);
         s.bf = -P2.at<double>(0, 3);
         // The rectified left camera: x_rect = R1 x_left, so T_body_rect = T_body_left R1^T.
         Eigen::Isometry3d T_left_rect = Eigen::Isometry3d::Identity();
         for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) T_left_rect.linear()(r, c) = R1.at<double>(c, r);
+            for (int c = 0; c < 3; ++c)
+                T_left_rect.linear()(r, c) = R1.at<double>(c, r);
         T_body_camera_ = T_body_camera_ * T_left_rect;
     }
 
@@ -302,7 +310,8 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
           << "\nCamera.k2: " << s.distortion[1] << "\nCamera.p1: " << s.distortion[2]
           << "\nCamera.p2: " << s.distortion[3] << "\nCamera.k3: " << s.distortion[4]
           << "\nCamera.width: " << width_ << "\nCamera.height: " << height_ << "\nCamera.fps: " << s.fps
-          << "\nCamera.bf: " << s.bf << "\nCamera.RGB: " << s.rgb << "\nThDepth: " << config_.th_depth.value_or(mode_ == Mode::Stereo ? 35.0 : 40.0)
+          << "\nCamera.bf: " << s.bf << "\nCamera.RGB: " << s.rgb
+          << "\nThDepth: " << config_.th_depth.value_or(mode_ == Mode::Stereo ? 35.0 : 40.0)
           << "\nDepthMapFactor: " << s.depth_map_factor << "\nORBextractor.nFeatures: " << s.features
           << "\nORBextractor.scaleFactor: " << config_.scale_factor
           << "\nORBextractor.nLevels: " << config_.levels << "\nORBextractor.iniThFAST: " << config_.ini_fast
@@ -315,10 +324,10 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
     cv::Mat depth_in_settings_units(const stream::Image& image) const {
         const cv::Mat m = stream::as_mat(image);
         cv::Mat d;
-        const double scale = image.format == stream::PixelFormat::Depth16 && image.depth_scale > 0 &&
-                                     depth_scale_ > 0
-                                 ? depth_scale_ / image.depth_scale
-                                 : 1.0;
+        const double scale =
+            image.format == stream::PixelFormat::Depth16 && image.depth_scale > 0 && depth_scale_ > 0
+                ? depth_scale_ / image.depth_scale
+                : 1.0;
         m.convertTo(d, CV_32F, scale);
         return d;
     }
@@ -341,17 +350,20 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
             Tcw = system_->TrackMonocular(left_, t);
         const int state = system_->GetTrackingState();
         if (state == ORB_SLAM2::Tracking::OK && last_state_ != ORB_SLAM2::Tracking::OK)
-            out.events.push_back({initialised_ ? stream::EventKind::Relocalised : stream::EventKind::Initialised,
-                                  "ORB-SLAM2's tracker: " + state_name(last_state_) + " -> ok"});
+            out.events.push_back(
+                {initialised_ ? stream::EventKind::Relocalised : stream::EventKind::Initialised,
+                 "ORB-SLAM2's tracker: " + state_name(last_state_) + " -> ok"});
         if (state == ORB_SLAM2::Tracking::OK) initialised_ = true;
         last_state_ = state;
         const long keyframes = static_cast<long>(system_->GetMap()->KeyFramesInMap());
         if (keyframes > keyframes_)
-            out.events.push_back({stream::EventKind::Keyframe, std::to_string(keyframes) + " keyframes in the map"});
+            out.events.push_back(
+                {stream::EventKind::Keyframe, std::to_string(keyframes) + " keyframes in the map"});
         keyframes_ = keyframes;
         if (system_->MapChanged())
-            out.events.push_back({stream::EventKind::LoopClosed,
-                                  "ORB-SLAM2's map changed: a loop corrected, or its global bundle adjustment done"});
+            out.events.push_back(
+                {stream::EventKind::LoopClosed,
+                 "ORB-SLAM2's map changed: a loop corrected, or its global bundle adjustment done"});
         if (Tcw.empty())
             lost(out, "ORB-SLAM2's tracker: " + state_name(state));
         else
@@ -385,18 +397,22 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
 
 SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<Config>(
     "orb-slam2", "ORB-SLAM2 itself (raulmur/ORB_SLAM2 f2e6f51 in its own image): RGB-D, stereo or monocular",
-    {{stream::SensorKind::Camera, true, "a pinhole camera, radtan or no distortion (mono8, mono16, rgb8, bgr8)"},
+    {{stream::SensorKind::Camera, true,
+      "a pinhole camera, radtan or no distortion (mono8, mono16, rgb8, bgr8)"},
      {stream::SensorKind::Depth, false, "a depth image registered to the camera (RGB-D mode)"},
      {stream::SensorKind::StereoPair, false, "a stereo pair of two cameras (stereo mode)"}},
     algorithm::ParamTable<Config>()
         .choice("mode", &Config::mode,
-                std::vector<std::pair<std::string, Mode>>{
-                    {"auto", Mode::Auto}, {"rgbd", Mode::Rgbd}, {"stereo", Mode::Stereo}, {"mono", Mode::Mono}},
+                std::vector<std::pair<std::string, Mode>>{{"auto", Mode::Auto},
+                                                          {"rgbd", Mode::Rgbd},
+                                                          {"stereo", Mode::Stereo},
+                                                          {"mono", Mode::Mono}},
                 "rgbd, stereo, mono, or auto: rgbd with a depth sensor, else stereo with a pair, else mono")
         .text("vocabulary", &Config::vocabulary, "the ORB vocabulary (DBoW2 text format) inside the image")
         .number_or_auto("features", &Config::features, algorithm::between(50, 20000),
                         "ORBextractor.nFeatures; auto: 1000, 1200 for stereo (upstream's TUM, EuRoC files)")
-        .number("scale_factor", &Config::scale_factor, algorithm::above_up_to(1, 2), "ORBextractor.scaleFactor")
+        .number("scale_factor", &Config::scale_factor, algorithm::above_up_to(1, 2),
+                "ORBextractor.scaleFactor")
         .integer("levels", &Config::levels, algorithm::between(1, 16), "ORBextractor.nLevels")
         .integer("ini_fast", &Config::ini_fast, algorithm::at_least(1), "ORBextractor.iniThFAST")
         .integer("min_fast", &Config::min_fast, algorithm::at_least(1), "ORBextractor.minThFAST")

@@ -5,8 +5,8 @@
 // weights, L1 score, the defaults of ORB-SLAM2's ORBvoc.txt), and saveToTextFile writes the text format
 // that System loads. DBoW2's seeding is fixed (seed 0), so the same images give the same vocabulary.
 // Usage: train-vocabulary OUT.txt K L IMAGE...
-#include "ORBVocabulary.h"
 #include "ORBextractor.h"
+#include "ORBVocabulary.h"
 #include "Thirdparty/DBoW2/DUtils/Random.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
         cv::Mat rows;
         extractor(image, cv::Mat(), keypoints, rows);
         std::vector<cv::Mat> image_features;
-        for (int r = 0; r < rows.rows; ++r) image_features.push_back(rows.row(r).clone());
+        for (int r = 0; r < rows.rows; ++r)
+            image_features.push_back(rows.row(r).clone());
         descriptors += image_features.size();
         features.push_back(std::move(image_features));
     }
