@@ -24,7 +24,12 @@ fails=0
 check() { # check NAME COMMAND...
   if "${@:2}"; then echo "ok    $1"; else echo "FAIL  $1"; fails=$((fails + 1)); fi
 }
-no_leftover() { [ -z "$(docker ps -aq --filter label=slamfuse.run)" ]; }
+# The daemon may be shared (other checkouts' runs, other tests): only our own slam-run's containers count.
+# slam-run names each container slamfuse-run-HOST-PID-RANDOM (lib/run/docker.cpp), PID its own.
+host=$(hostname | tr -c 'A-Za-z0-9_.\n-' '-' | cut -c1-40)
+last_run="" # the pid of the last slam-run started by run_ok or expect_exit
+containers_of() { docker ps -aq --filter "name=slamfuse-run-$host-$1-"; }
+no_leftover() { [ -n "$last_run" ] && [ -z "$(containers_of "$last_run")" ]; }
 # complete OUT FRAMES [POSES]: the stream is complete, with FRAMES timing records and at least POSES
 # (default FRAMES) estimated poses, online and final
 complete() {
@@ -49,7 +54,9 @@ sys.exit(0 if rmse <= float(sys.argv[2]) else 1)' "$align" "$max"
 }
 # run_ok NAME ALGORITHM IN OUT [slam-run args]
 run_ok() {
-  "$bin/slam-run" "$2" --image "slamfuse/$1" "${@:5}" --quiet < "$3" > "$4" 2> "$4.err" || { cat "$4.err"; return 1; }
+  "$bin/slam-run" "$2" --image "slamfuse/$1" "${@:5}" --quiet < "$3" > "$4" 2> "$4.err" &
+  last_run=$!
+  wait "$last_run" || { cat "$4.err"; return 1; }
 }
 bound() { awk -v key="$2" '$1 == key {print $2}' "images/$1/bounds"; }
 event() { # event OUT KIND TEXT: slam-eval's failure is that event, its message has TEXT
@@ -61,7 +68,9 @@ sys.exit(0 if reason.startswith("event " + sys.argv[1]) and sys.argv[2] in reaso
 }
 expect_exit() { # expect_exit CODE TEXT COMMAND...: stderr has TEXT, exit CODE
   local code=0
-  "${@:3}" 2> "$dir/err" || code=$?
+  "${@:3}" 2> "$dir/err" &
+  last_run=$!
+  wait "$last_run" || code=$?
   [ "$code" = "$1" ] && grep -qF "$2" "$dir/err" || { echo "  got exit $code: $(cat "$dir/err")"; return 1; }
 }
 
@@ -113,8 +122,9 @@ faults() {
   local name=$1 algorithm=$2 in=$3
   "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${run_args[@]}" --quiet < "$in" > "$dir/crash.slf" 2> "$dir/crash.err" &
   local run=$! pid=""
+  last_run=$run
   for _ in $(seq 1 100); do
-    box=$(docker ps -q --filter label=slamfuse.run | head -1)
+    box=$(containers_of "$run" | head -1)
     [ -n "$box" ] && pid=$(docker top "$box" -eo pid,args 2> /dev/null | awk '/slam-adapter/ && !/--idle/ {print $1; exit}')
     [ -n "$pid" ] && break
     sleep 0.1
