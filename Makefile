@@ -75,7 +75,8 @@ test-docker: deps-docker build
 # Third-party systems in their own images (images/NAME/, docs/upstream.md): `make images` builds them all,
 # `make image-NAME` one, as slamfuse/NAME:COMMIT7 and :latest. The daemon: $$DOCKER_HOST, else the system's,
 # else a private one whose state persists under $(BUILD)/docker (`make docker-host` prints it, `make
-# docker-stop` stops it). test-upstream runs the CI systems through slam-run --image; test-upstream-all all.
+# docker-stop` stops it). test-upstream runs the CI systems through slam-run --image; test-upstream-all all
+# (orb-slam2 only there: its image takes about 24 min from scratch here, images/orb-slam2/README.md).
 UPSTREAM_IMAGES := $(patsubst images/%/Dockerfile,%,$(wildcard images/*/Dockerfile))
 UPSTREAM_CI     := kiss-icp floam
 .PHONY: images docker-host docker-stop test-upstream test-upstream-all $(addprefix image-,$(UPSTREAM_IMAGES))
