@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `make test-upstream`: third-party systems in their own images (images/NAME/), driven by slam-run --image
 # exactly as a user drives them: the LiDAR systems on the KITTI raw slice and on a synthetic LiDAR sequence
-# of the matching sensor, ORB-SLAM2 on the TUM fr3/teddy slice (RGB-D, mono) and a synthetic RGB-D loop. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
+# of the matching sensor, ORB-SLAM2 on the TUM fr3/teddy slice (RGB-D, mono), EuRoC V1_01 and KITTI
+# odometry 03 (stereo) and a synthetic RGB-D loop. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
 # accuracy bounds of images/NAME/bounds (derived in its README), and the container removed after the run,
 # also after a failure. Then the faults: a crash inside the container (SIGSEGV sent to the adapter), a
 # hang (--frame-timeout shorter than a frame's work) and a missing image give the events and exit codes
@@ -182,7 +183,8 @@ PY
 floam() { lidar floam floam 16; }
 
 # orb-slam2 (multi-threaded: local mapping and loop closing run beside tracking, so runs differ a little):
-# RGB-D on the TUM fr3/teddy slice and on a synthetic RGB-D loop, monocular on teddy (ATE after Sim(3)).
+# RGB-D on the TUM fr3/teddy slice and on a synthetic RGB-D loop, stereo on EuRoC V1_01 (rectified by the
+# adapter) and KITTI odometry 03 (rectified already), monocular on teddy (ATE after Sim(3)).
 orb_slam2() {
   built orb-slam2 || return 0
   echo "== orb-slam2 (orb-slam2) in slamfuse/orb-slam2"
@@ -193,6 +195,12 @@ orb_slam2() {
   eval_args=()
   sequence orb-slam2 orb-slam2 teddy "$dir/teddy.slf" 157 "TUM fr3/teddy, RGB-D"
   sequence orb-slam2 orb-slam2 synth "$dir/synth-rgbd.slf" 100 "a synthetic RGB-D loop (100 frames)"
+  local euroc="$data/euroc/V1_01_easy"
+  "$bin/slam-convert" euroc "$euroc" --groundtruth "$euroc/mav0/state_groundtruth_estimate0/groundtruth_tum.txt" \
+    -o "$dir/euroc.slf" 2> /dev/null
+  "$bin/slam-convert" kitti "$data/kitti/odometry/dataset/sequences/03" -o "$dir/kitti03.slf" 2> /dev/null
+  sequence orb-slam2 orb-slam2 euroc "$dir/euroc.slf" 30 "EuRoC V1_01 (the drone at rest), stereo rectified"
+  sequence orb-slam2 orb-slam2 kitti03 "$dir/kitti03.slf" 5 "KITTI odometry 03 (5 pairs), stereo"
   run_args=(--param mode=mono)
   min_poses=$(bound orb-slam2 teddy_mono_poses)
   sequence orb-slam2 orb-slam2 teddy_mono "$dir/teddy.slf" 157 "TUM fr3/teddy, monocular"
