@@ -8,7 +8,7 @@
 # - slamfuse/: the sources of slamfuse's adapter package (cmake -DSLAMFUSE_ADAPTER_ONLY=ON);
 # - common/PART/: each folder of images/common/ (code shared by recipes, e.g. the ROS stand-in) that
 #   images/NAME/common.list names, one a line;
-# - the folder's own files.
+# - the folder's own files, and what its context.sh adds (run with the context folder, when there is one).
 # The base debian:bookworm comes from scripts/docker/base-image.sh; `docker build --network host` lets
 # apt-get inside the build reach Debian's archive without a bridge. Layers are cached by the daemon.
 # Usage: scripts/docker/build-upstream.sh NAME   (the daemon: scripts/docker/host.sh)
@@ -56,6 +56,8 @@ if [ -f "$recipe/common.list" ]; then
     cp -r "images/common/$part" "$context/common/"
   done < "$recipe/common.list"
 fi
+# A recipe's own additions to the context (data, a user's file): images/NAME/context.sh CONTEXT.
+[ ! -x "$recipe/context.sh" ] || "$recipe/context.sh" "$context"
 cp -r CMakeLists.txt cmake "$context/slamfuse/"
 cp -r lib/errors lib/stream lib/modules lib/algorithm lib/run lib/version.hpp.in "$context/slamfuse/lib/"
 base_log=$(mktemp)
