@@ -100,8 +100,16 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
     echo "note    no accuracy bound on the synthetic corridor: images/$name/README.md says why"
     ate "$dir/$name.synth.slf" se3 1e9 || true
   fi
-  # Faults, as for built-ins: a crash (exit 4, the signal named), a hang (exit 4), a missing image (exit 5).
-  "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --quiet < "$dir/kitti.slf" > "$dir/crash.slf" 2> "$dir/crash.err" &
+  faults "$name" "$algorithm" "$dir/kitti.slf" "${args[@]}"
+}
+
+# faults NAME ALGORITHM IN [slam-run args], as for built-ins: a crash (exit 4, the signal named), a hang
+# (exit 4), a missing image (exit 5). IN must keep the adapter busy for a few seconds.
+faults() {
+  local name=$1 algorithm=$2 in=$3
+  shift 3
+  local args=("$@")
+  "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --quiet < "$in" > "$dir/crash.slf" 2> "$dir/crash.err" &
   local run=$! pid=""
   for _ in $(seq 1 100); do
     box=$(docker ps -q --filter label=slamfuse.run --filter "name=-$run-" | head -1) # this run's own
@@ -117,11 +125,11 @@ system() { # system NAME ALGORITHM BEAMS [slam-run args]
   check "  a complete stream with the input and the failure event" event "$dir/crash.slf" crashed "SIGSEGV"
   check "  its container is removed" no_leftover
   check "$name: a hang (--frame-timeout 0.005): exit 4" expect_exit 4 "no answer within" \
-    "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --frame-timeout 0.005 --quiet -i "$dir/kitti.slf" -o "$dir/hang.slf"
+    "$bin/slam-run" "$algorithm" --image "slamfuse/$name" "${args[@]}" --frame-timeout 0.005 --quiet -i "$in" -o "$dir/hang.slf"
   check "  a complete stream with the timeout event" event "$dir/hang.slf" timeout "no answer within"
   check "  its container is removed" no_leftover
   check "$name: a missing image: exit 5" expect_exit 5 "no image 'slamfuse/$name:no-such-tag'" \
-    "$bin/slam-run" "$algorithm" --image "slamfuse/$name:no-such-tag" --quiet -i "$dir/kitti.slf" -o "$dir/missing.slf"
+    "$bin/slam-run" "$algorithm" --image "slamfuse/$name:no-such-tag" --quiet -i "$in" -o "$dir/missing.slf"
 }
 
 # kiss-icp: single-threaded (bit-reproducible). Its pose moved to the record's stamp is nearer the OXTS
