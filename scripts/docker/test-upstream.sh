@@ -150,10 +150,49 @@ PY
 # floam: deterministic (one thread: Ceres is run single-threaded by upstream), on a 16-beam corridor.
 floam() { system floam floam 16; }
 
+# lsd-slam: a camera system (monocular, direct). Multi-threaded (mapping and the constraint search run
+# beside tracking), so runs differ: the bounds in images/lsd-slam/bounds are the spread of repeated runs
+# (README). Monocular scale is arbitrary: the ATE after Sim(3), of the final poses (after finalize()).
+# lsd_seq KEY IN FRAMES TITLE: IN through --image, a complete stream with a timing record a frame and at
+# least KEY_online online and KEY_final final poses (bounds), the ATE after Sim(3) within KEY_sim3.
+lsd_seq() {
+  local key=$1 in=$2 frames=$3 title=$4 out="$dir/lsd-slam.$1.slf"
+  check "lsd-slam: $title through --image" run_ok lsd-slam lsd-slam "$in" "$out"
+  check "  a complete stream, a timing record for each of the $frames frames" complete "$out" "$frames"
+  check "  online and final poses: at least $(bound lsd-slam "${key}_online") and $(bound lsd-slam "${key}_final")" \
+    lsd_poses "$out" "$(bound lsd-slam "${key}_online")" "$(bound lsd-slam "${key}_final")"
+  check "  ATE after Sim(3) within its bound" ate "$out" sim3 "$(bound lsd-slam "${key}_sim3")"
+  check "  its container is removed" no_leftover
+}
+lsd_poses() { # lsd_poses OUT ONLINE FINAL: at least ONLINE online and FINAL final estimated poses
+  python3 - "$2" "$3" "$("$bin/slam-convert" info --json -i "$1")" "$("$bin/slam-eval" --json -i "$1" 2> /dev/null)" <<'PY'
+import json, re, sys
+counts = {c["type"]: c["records"] for c in json.loads(sys.argv[3])["counts"]}
+# slam-eval evaluates the final poses when there are any, and says how many
+said = [re.match(r"evaluating the (\d+) final", w) for w in json.loads(sys.argv[4])["warnings"]]
+final = next((int(m.group(1)) for m in said if m), 0)
+online = counts.get("estimated-pose", 0) - final
+print(f"  {online} online, {final} final poses")
+sys.exit(0 if online >= int(sys.argv[1]) and final >= int(sys.argv[2]) else 1)
+PY
+}
+lsd_slam() {
+  docker image inspect slamfuse/lsd-slam > /dev/null 2>&1 || {
+    echo "FAIL  slamfuse/lsd-slam is not built (make image-lsd-slam)"
+    fails=$((fails + 1))
+    return
+  }
+  echo "== lsd-slam (lsd-slam) in slamfuse/lsd-slam"
+  "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" -o "$dir/teddy.slf" 2> /dev/null
+  lsd_seq teddy "$dir/teddy.slf" 157 "TUM fr3/teddy, monocular"
+  faults lsd-slam lsd-slam "$dir/teddy.slf"
+}
+
 for name in "$@"; do
   case "$name" in
   kiss-icp) kiss_icp ;;
   floam) floam ;;
+  lsd-slam) lsd_slam ;;
   *) echo "FAIL  no test for $name"; fails=$((fails + 1)) ;;
   esac
 done

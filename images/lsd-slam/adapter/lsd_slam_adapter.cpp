@@ -83,8 +83,8 @@ cv::Mat to_grey(const stream::Image& image) {
 }
 
 /// LSD-SLAM's Sim(3) camera-to-world as an isometry: its rotation and translation (the scale belongs to
-/// the frame's depth map, not to where the camera is).
-Eigen::Isometry3d to_isometry(const lsd_slam::Sim3& camToWorld) {
+/// the frame's depth map, not to where the camera is). Sim3: SophusUtil.h's global Sophus::Sim3d.
+Eigen::Isometry3d to_isometry(const Sim3& camToWorld) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = camToWorld.rxso3().quaternion().normalized().toRotationMatrix().cast<double>();
     T.translation() = camToWorld.translation().cast<double>();
