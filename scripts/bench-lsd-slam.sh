@@ -4,6 +4,8 @@
 # REPEATS times each (default 3; both are multi-threaded and not deterministic): poses tracked (those
 # slam-eval evaluates: the final ones when a run has them), the ATE after Sim(3) (monocular scale is
 # arbitrary), per-frame compute (median, p95: slam-run's timing records), CPU per frame, peak memory.
+# Then a synthetic RGB-D loop (its camera only; 100 frames at 2 m/s, 20 Hz: 10 m of a 30 m-radius loop),
+# once each: poses and the ATE after Sim(3).
 # Speed as ratios in the same run: orb median / lsd-slam median (below 1: orb is faster).
 # Usage: scripts/bench-lsd-slam.sh BUILD_DIR -> bench/results/lsd-slam.json and a table on stdout.
 # Needs the image (make image-lsd-slam).
@@ -21,6 +23,14 @@ for r in $(seq 1 "$repeats"); do
   for a in lsd-slam orb; do
     "$bin/slam-eval" --json --align sim3 -i "$tmp/$a.$r.slf" > "$tmp/$a.$r.json" 2> /dev/null || true
   done
+done
+"$bin/slam-convert" synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3 --quiet \
+  -o "$tmp/synth.slf"
+echo "bench-lsd-slam: lsd-slam and orb (mono) on the synthetic loop" >&2
+"$bin/slam-run" lsd-slam --image slamfuse/lsd-slam --quiet < "$tmp/synth.slf" > "$tmp/synth.lsd-slam.slf"
+"$bin/slam-run" orb --param mode=mono --quiet < "$tmp/synth.slf" > "$tmp/synth.orb.slf"
+for a in lsd-slam orb; do
+  "$bin/slam-eval" --json --align sim3 -i "$tmp/synth.$a.slf" > "$tmp/synth.$a.json" 2> /dev/null || true
 done
 python3 - "$tmp" "$root/bench/results/lsd-slam.json" "$repeats" <<'PY'
 import json, os, statistics, sys
@@ -51,7 +61,16 @@ for a in ["lsd-slam", "orb"]:
 def ratio(key):
     o, l = runs["orb"][key], runs["lsd-slam"][key]
     return o["median"] / l["median"] if o and l and l["median"] else None
-result = {"dataset": "tum rgbd_dataset_freiburg3_teddy (the shared slice, 157 frames), monocular", "repeats": repeats,
+synth = {}
+for a in ["lsd-slam", "orb"]:
+    try:
+        j = json.load(open(os.path.join(tmp, f"synth.{a}.json")))
+    except (OSError, ValueError):
+        j = {}
+    synth[a] = {"poses_evaluated": get(j, "pairs"), "ate_sim3_m": get(j, "ape", "trans", "rmse")}
+result = {"synthetic": {"sequence": "slam-convert synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3, camera only",
+                        "runs": synth},
+          "dataset": "tum rgbd_dataset_freiburg3_teddy (the shared slice, 157 frames), monocular", "repeats": repeats,
           "runs": runs, "compute_ratio_orb_over_lsd_slam": ratio("compute_ms_median"),
           "cpu_ratio_orb_over_lsd_slam": ratio("cpu_ms_median"), "nproc": os.cpu_count(),
           "load_average_1min_at_end": os.getloadavg()[0]}
@@ -65,5 +84,8 @@ for a, r in runs.items():
           f" {sp(r['compute_ms_p95'], '{:.1f}'):>22} {sp(r['cpu_ms_median'], '{:.1f}'):>22} {sp(r['peak_rss_mb'], '{:.0f}'):>18}")
 f = lambda x: f"{x:.2f}" if x is not None else "-"
 print(f"ratio orb/lsd-slam: compute (wall) {f(result['compute_ratio_orb_over_lsd_slam'])}, CPU {f(result['cpu_ratio_orb_over_lsd_slam'])}")
+for a, r in synth.items():
+    print(f"synthetic loop {a:<10} poses {r['poses_evaluated']}, ATE sim3 {r['ate_sim3_m']:.3f} m" if r["ate_sim3_m"] is not None
+          else f"synthetic loop {a:<10} no trajectory")
 print(f"load average (1 min) at the end: {result['load_average_1min_at_end']:.1f} on {os.cpu_count()} cores")
 PY
