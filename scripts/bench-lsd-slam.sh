@@ -33,19 +33,9 @@ for a in lsd-slam orb; do
   "$bin/slam-eval" --json --align sim3 -i "$tmp/synth.$a.slf" > "$tmp/synth.$a.json" 2> /dev/null || true
 done
 python3 - "$tmp" "$root/bench/results/lsd-slam.json" "$repeats" <<'PY'
-import json, os, statistics, sys
+import json, os, sys
+from bench_stats import get, spread
 tmp, out, repeats = sys.argv[1], sys.argv[2], int(sys.argv[3])
-def get(j, *path):
-    for p in path:
-        if not isinstance(j, dict) or p not in j:
-            return None
-        j = j[p]
-    return j
-def spread(values):
-    values = [v for v in values if v is not None]
-    if not values:
-        return None
-    return {"median": statistics.median(values), "min": min(values), "max": max(values), "n": len(values)}
 runs = {}
 for a in ["lsd-slam", "orb"]:
     js = []

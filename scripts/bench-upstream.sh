@@ -50,24 +50,14 @@ for pair in "${pairs[@]}"; do
 done
 
 python3 - "$tmp" "$root/bench/results/upstream.json" "$repeats" "$frames" "${pairs[@]}" <<'PY'
-import json, os, statistics, sys
+import json, os, sys
+from bench_stats import get, spread
 tmp, out, repeats, frames, pairs = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
 def load(name):
     try:
         return json.load(open(os.path.join(tmp, name)))
     except (OSError, ValueError):
         return {}
-def get(j, *path):
-    for p in path:
-        if not isinstance(j, dict) or p not in j:
-            return None
-        j = j[p]
-    return j
-def spread(values):
-    values = [v for v in values if v is not None]
-    if not values:
-        return None
-    return {"median": statistics.median(values), "min": min(values), "max": max(values), "n": len(values)}
 kitti, synthetic = {}, {}
 for pair in pairs:
     for a in pair.split():

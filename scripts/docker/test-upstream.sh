@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make test-upstream`: third-party systems in their own images (images/NAME/), driven by slam-run --image
 # exactly as a user drives them, on the KITTI raw slice and on a synthetic LiDAR sequence of the matching
-# sensor. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
+# sensor (LSD-SLAM, a camera system: the TUM fr3/teddy slice, monocular). Per system: a pose for every frame, a complete output stream, a timing record per frame, the
 # accuracy bounds of images/NAME/bounds (derived in its README), and the container removed after the run,
 # also after a failure. Then the faults: a crash inside the container (SIGSEGV sent to the adapter), a
 # hang (--frame-timeout shorter than a frame's work) and a missing image give the events and exit codes

@@ -1,0 +1,19 @@
+"""Helpers of the bench scripts' Python parts (scripts/ is on PYTHONPATH: bench-common.sh)."""
+import statistics
+
+
+def get(j, *path):
+    """j[path[0]][path[1]]..., or None where a key is missing."""
+    for p in path:
+        if not isinstance(j, dict) or p not in j:
+            return None
+        j = j[p]
+    return j
+
+
+def spread(values):
+    """Median, min, max and count of the values that are not None; None when there are none."""
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    return {"median": statistics.median(values), "min": min(values), "max": max(values), "n": len(values)}
