@@ -2,7 +2,7 @@
 # `make test-upstream`: third-party systems in their own images (images/NAME/), driven by slam-run --image
 # exactly as a user drives them: the LiDAR systems on the KITTI raw slice and on a synthetic LiDAR sequence
 # of the matching sensor, ORB-SLAM2 on the TUM fr3/teddy slice (RGB-D, mono), EuRoC V1_01 and KITTI
-# odometry 03 (stereo) and a synthetic RGB-D loop. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
+# odometry 03 (stereo) and a synthetic RGB-D loop, LSD-SLAM on teddy (monocular). Per system: a pose for every frame, a complete output stream, a timing record per frame, the
 # accuracy bounds of images/NAME/bounds (derived in its README), and the container removed after the run,
 # also after a failure. Then the faults: a crash inside the container (SIGSEGV sent to the adapter), a
 # hang (--frame-timeout shorter than a frame's work) and a missing image give the events and exit codes
@@ -235,12 +235,43 @@ orb_slam2() {
 # field of view: its 64-line scan registration is KITTI's sensor's (upstream's HDL_64 launch file).
 aloam() { lidar aloam aloam 64; }
 
+# lsd-slam: a camera system (monocular, direct). Multi-threaded (mapping and the constraint search run
+# beside tracking), so runs differ: the bounds in images/lsd-slam/bounds are the spread of repeated runs
+# (README). Monocular scale is arbitrary: the ATE after Sim(3), of the final poses (after finalize()).
+lsd_poses() { # lsd_poses OUT ONLINE FINAL: at least ONLINE online and FINAL final estimated poses
+  python3 - "$2" "$3" "$("$bin/slam-convert" info --json -i "$1")" "$("$bin/slam-eval" --json -i "$1" 2> /dev/null)" <<'PY'
+import json, re, sys
+counts = {c["type"]: c["records"] for c in json.loads(sys.argv[3])["counts"]}
+# slam-eval evaluates the final poses when there are any, and says how many
+said = [re.match(r"evaluating the (\d+) final", w) for w in json.loads(sys.argv[4])["warnings"]]
+final = next((int(m.group(1)) for m in said if m), 0)
+online = counts.get("estimated-pose", 0) - final
+print(f"  {online} online, {final} final poses")
+sys.exit(0 if online >= int(sys.argv[1]) and final >= int(sys.argv[2]) else 1)
+PY
+}
+lsd_slam() {
+  built lsd-slam || return 0
+  echo "== lsd-slam (lsd-slam) in slamfuse/lsd-slam"
+  "$bin/slam-convert" tum "$data/tum/rgbd_dataset_freiburg3_teddy" -o "$dir/teddy.slf" 2> /dev/null
+  run_args=()
+  eval_args=()
+  local online final
+  online=$(bound lsd-slam teddy_online) final=$(bound lsd-slam teddy_final)
+  min_poses=$((online + final))
+  sequence lsd-slam lsd-slam teddy "$dir/teddy.slf" 157 "TUM fr3/teddy, monocular"
+  check "  online and final poses: at least $online and $final" lsd_poses "$dir/lsd-slam.teddy.slf" "$online" "$final"
+  min_poses=""
+  faults lsd-slam lsd-slam "$dir/teddy.slf"
+}
+
 for name in "$@"; do
   case "$name" in
   kiss-icp) kiss_icp ;;
   floam) floam ;;
   aloam) aloam ;;
   orb-slam2) orb_slam2 ;;
+  lsd-slam) lsd_slam ;;
   *) echo "FAIL  no test for $name"; fails=$((fails + 1)) ;;
   esac
 done
