@@ -64,13 +64,10 @@ done
 
 python3 - "$tmp" "$root/bench/results/upstream-visual.json" "$repeats" "$frames" "${cases[@]}" <<'PY'
 import json, os, sys
-from bench_stats import get, spread
+from bench_stats import get, load_json, spread
 tmp, out, repeats, frames, cases = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
 def load(name):
-    try:
-        return json.load(open(os.path.join(tmp, name)))
-    except (OSError, ValueError):
-        return {}
+    return load_json(tmp, name)
 metrics = {"poses_evaluated": ("pairs",), "ate_m": ("ape", "trans", "rmse"),
            "compute_ms_median": ("timing", "compute_ms", "median"), "compute_ms_p95": ("timing", "compute_ms", "p95"),
            "cpu_ms_median": ("timing", "cpu_ms", "median"), "peak_rss_mb": ("memory", "peak_rss_mb")}

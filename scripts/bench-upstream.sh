@@ -51,13 +51,10 @@ done
 
 python3 - "$tmp" "$root/bench/results/upstream.json" "$repeats" "$frames" "${pairs[@]}" <<'PY'
 import json, os, sys
-from bench_stats import get, spread
+from bench_stats import get, load_json, spread
 tmp, out, repeats, frames, pairs = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
 def load(name):
-    try:
-        return json.load(open(os.path.join(tmp, name)))
-    except (OSError, ValueError):
-        return {}
+    return load_json(tmp, name)
 kitti, synthetic = {}, {}
 for a in dict.fromkeys(a for pair in pairs for a in pair.split()):
     runs = [(load(f"kitti.{a}.{r}.se3.json"), load(f"kitti.{a}.{r}.none.json")) for r in range(1, repeats + 1)]

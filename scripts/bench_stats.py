@@ -1,4 +1,6 @@
 """Helpers of the bench scripts' Python parts (scripts/ is on PYTHONPATH: bench-common.sh)."""
+import json
+import os
 import statistics
 
 
@@ -17,3 +19,12 @@ def spread(values):
     if not values:
         return None
     return {"median": statistics.median(values), "min": min(values), "max": max(values), "n": len(values)}
+
+
+def load_json(folder, name):
+    """The JSON file folder/name, or {} when it is missing or not JSON (a run that failed)."""
+    try:
+        with open(os.path.join(folder, name)) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
