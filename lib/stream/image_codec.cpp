@@ -13,11 +13,9 @@ namespace slamfuse::stream {
 
 namespace {
 
-/// The message of the last failed read on this thread (the table returns C strings).
-thread_local std::string failure;
-
-/// The decoded image, or empty with `failure` set.
-cv::Mat read(std::span<const std::byte> file, int flags) {
+/// The decoded image, or empty with `failure` set (kept by the caller's DecodedImage: the table returns C
+/// strings, and no thread_local here: LeakSanitizer's exit scan crashes on a dlopen()ed module's TLS).
+cv::Mat read(std::span<const std::byte> file, int flags, std::string& failure) {
     failure = "unreadable image";
     if (file.empty()) return {};
     if (is_png(file))
@@ -49,8 +47,8 @@ const char* decode(std::span<const std::byte> file, PixelFormat format, DecodedI
     const int flags = sixteen                        ? cv::IMREAD_ANYDEPTH
                       : format == PixelFormat::Mono8 ? cv::IMREAD_GRAYSCALE
                                                      : cv::IMREAD_COLOR;
-    cv::Mat mat = read(file, flags);
-    if (mat.empty()) return failure.c_str();
+    cv::Mat mat = read(file, flags, out.failure);
+    if (mat.empty()) return out.failure.c_str();
     if (sixteen && mat.type() != CV_16UC1) return "expected a 16-bit single-channel image";
     if (format == PixelFormat::Rgb8) cv::cvtColor(mat, mat, cv::COLOR_BGR2RGB);
     take(mat, format, out);
@@ -58,8 +56,8 @@ const char* decode(std::span<const std::byte> file, PixelFormat format, DecodedI
 }
 
 const char* decode_any(std::span<const std::byte> file, DecodedImage& out) {
-    cv::Mat mat = read(file, cv::IMREAD_UNCHANGED);
-    if (mat.empty()) return failure.c_str();
+    cv::Mat mat = read(file, cv::IMREAD_UNCHANGED, out.failure);
+    if (mat.empty()) return out.failure.c_str();
     if (mat.depth() == CV_16U) {
         if (mat.channels() != 1) cv::cvtColor(mat, mat, cv::COLOR_BGR2GRAY);
         take(mat, PixelFormat::Mono16, out);

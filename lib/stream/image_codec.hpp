@@ -17,6 +17,7 @@ struct DecodedImage {
     std::uint32_t width = 0, height = 0;
     PixelFormat format = PixelFormat::Mono8;
     std::vector<std::uint8_t> pixels;
+    std::string failure; // why the last decode into this failed (what the table's functions return)
 };
 
 /// The table of module "image-codec". Each returns nullptr, or what went wrong (no file name).
