@@ -1,7 +1,7 @@
 # Sourced by the bench scripts (after their usage comment): strict mode, the build folder (the script's
 # first argument, default build) and its bin/, the project root, the data folder (SLAM_DATA, default
 # ../shared/data beside the root), bench/results/ made, a temporary folder `tmp` removed at exit, `cores`,
-# the prefix that pins a command to 2 cores (empty without taskset), scripts/ on PYTHONPATH (bench_timing.py)
+# the prefix that pins a command to 2 cores (empty without taskset), scripts/ on PYTHONPATH (bench_stats.py)
 # and `need_data REL`, which prints $data/REL or stops the script when that folder is not there.
 set -euo pipefail
 build=${1:-build}

@@ -11,13 +11,13 @@ teddy=$(need_data tum/rgbd_dataset_freiburg3_teddy)
 cmake --build "$build" --target slam-convert slam-fuzz >/dev/null
 
 python3 - "$bin" "$teddy" "$tmp" "$root/bench/results/compress.json" "$cores" <<'PY'
-import bench_timing, json, os, statistics, subprocess, sys, time
+import bench_stats, json, os, statistics, subprocess, sys, time
 bin, teddy, tmp, out, cores = sys.argv[1:6]
 REPEATS = 5
 FORMATS = [("gzip", ".gz"), ("xz", ".xz"), ("zstd", ".zst")]
 
 def timed(cmd):
-    return bench_timing.timed(cmd, cores)
+    return bench_stats.timed(cmd, cores)
 
 none = os.path.join(tmp, "none.json")
 with open(none, "w") as f:

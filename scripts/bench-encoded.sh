@@ -12,12 +12,12 @@ teddy=$(need_data tum/rgbd_dataset_freiburg3_teddy)
 cmake --build "$build" --target slam-convert slam-fuzz >/dev/null
 
 python3 - "$bin" "$teddy" "$tmp" "$root/bench/results/encoded.json" "$cores" <<'PY'
-import bench_timing, json, os, statistics, subprocess, sys, time
+import bench_stats, json, os, statistics, subprocess, sys, time
 bin, teddy, tmp, out, cores = sys.argv[1:6]
 REPEATS = 5
 
 def timed(cmd):
-    return bench_timing.timed(cmd, cores)
+    return bench_stats.timed(cmd, cores)
 
 every = os.path.join(tmp, "every.json")
 with open(every, "w") as f:

@@ -2,6 +2,8 @@
 import json
 import os
 import statistics
+import subprocess
+import time
 
 
 def get(j, *path):
@@ -28,3 +30,10 @@ def load_json(folder, name):
             return json.load(f)
     except (OSError, ValueError):
         return {}
+
+
+def timed(cmd, cores=""):
+    """Seconds that `cores cmd` takes; its output is discarded, a failure raises."""
+    start = time.perf_counter()
+    subprocess.run(f"{cores} {cmd}", shell=True, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - start
