@@ -320,15 +320,17 @@ def rpe(gt, est, pairs, angle=angle):
     return stats(t), stats(r)
 
 
-def kitti(gt, est, angle=angle):
-    """evaluate_odometry.cpp calcSequenceErrors (in double precision)."""
-    lengths = [100, 200, 300, 400, 500, 600, 700, 800]
+KITTI_LENGTHS = [100, 200, 300, 400, 500, 600, 700, 800]
+
+
+def kitti_segments(gt, est, angle=angle):
+    """evaluate_odometry.cpp calcSequenceErrors, in double precision: (len, r_err, t_err, speed)."""
     dist = [0.0]
     for i in range(1, len(gt)):
         dist.append(dist[-1] + np.linalg.norm(gt[i][:3, 3] - gt[i - 1][:3, 3]))
     errs = []
     for first in range(0, len(gt), 10):
-        for L in lengths:
+        for L in KITTI_LENGTHS:
             last = -1
             for i in range(first, len(dist)):
                 if dist[i] > dist[first] + L:
@@ -339,9 +341,16 @@ def kitti(gt, est, angle=angle):
             dg = np.linalg.inv(gt[first]) @ gt[last]
             de = np.linalg.inv(est[first]) @ est[last]
             E = np.linalg.inv(de) @ dg
-            errs.append((L, angle(E[:3, :3]) / L, np.linalg.norm(E[:3, 3]) / L))
+            num_frames = last - first + 1
+            errs.append((L, angle(E[:3, :3]) / L, np.linalg.norm(E[:3, 3]) / L, L / (0.1 * num_frames)))
+    return errs
+
+
+def kitti(gt, est, angle=angle):
+    """The devkit's means over kitti_segments: all segments, and per length."""
+    errs = kitti_segments(gt, est, angle)
     per = []
-    for L in lengths:
+    for L in KITTI_LENGTHS:
         e = [x for x in errs if x[0] == L]
         per.append({"length_m": L, "segments": len(e),
                     "t_err_pct": 100 * sum(x[2] for x in e) / len(e),

@@ -119,28 +119,6 @@ def align_posyaw(gt, est, n_aligned):
     return R, mu_M - np.dot(R, mu_D)
 
 
-def kitti_segments(gt, est):
-    """evaluate_odometry.cpp calcSequenceErrors, in double precision: (len, r_err, t_err, speed)."""
-    lengths = [100, 200, 300, 400, 500, 600, 700, 800]
-    dist = [0.0]
-    for i in range(1, len(gt)):
-        dist.append(dist[-1] + np.linalg.norm(gt[i][:3, 3] - gt[i - 1][:3, 3]))
-    err = []
-    for first in range(0, len(gt), 10):
-        for L in lengths:
-            last = -1
-            for i in range(first, len(dist)):
-                if dist[i] > dist[first] + L:
-                    last = i
-                    break
-            if last == -1:
-                continue
-            E = np.linalg.inv(np.linalg.inv(est[first]) @ est[last]) @ (np.linalg.inv(gt[first]) @ gt[last])
-            num_frames = last - first + 1
-            err.append((L, rm.angle(E[:3, :3]) / L, np.linalg.norm(E[:3, 3]) / L, L / (0.1 * num_frames)))
-    return err
-
-
 def kitti_summary(err):
     """Means over all segments (saveStats), per length and per speed bin (saveErrorPlots)."""
     def pct(e):
@@ -150,7 +128,7 @@ def kitti_summary(err):
         return math.degrees(sum(x[1] for x in e) / len(e)) * 100
 
     per_length = []
-    for L in [100, 200, 300, 400, 500, 600, 700, 800]:
+    for L in rm.KITTI_LENGTHS:
         e = [x for x in err if x[0] == L]
         per_length.append({"length_m": L, "segments": len(e), "t_err_pct": pct(e) if e else None,
                            "r_err_deg_per_100m": deg(e) if e else None})
@@ -256,7 +234,7 @@ def evaluate(gt_read, est_read, t_offset=None, t_start=None, t_end=None, method=
     rt, rr = rm.rpe(gt_m, est_m, rp)
     expect = {"pairs": len(gt), "alignment": {"scale": scale}, "ape": {"trans": at, "rot_deg": ar},
               "rpe": {"trans": rt, "rot_deg": rr}}
-    segments = kitti_segments(gt_m, est_m) if with_kitti else []
+    segments = rm.kitti_segments(gt_m, est_m) if with_kitti else []
     if with_kitti:
         expect["kitti"] = kitti_summary(segments)
     if subtraj is not None:

@@ -17,6 +17,7 @@
 //   moved to the first keyframe), also for monocular: the final trajectory.
 // ORB-SLAM2 writes its progress to std::cout, which is redirected to stderr: stdout is the protocol's.
 #include "algorithm/registry.hpp"
+#include "algorithm/visual_rig.hpp"
 #include "run/adapter.hpp"
 #include "stream/eigen_pose.hpp"
 #include "stream/opencv.hpp"
@@ -42,7 +43,7 @@ using namespace slamfuse;
 
 namespace {
 
-enum class Mode { Auto, Rgbd, Stereo, Mono };
+using Mode = algorithm::VisualMode;
 
 struct Config {
     Mode mode = Mode::Auto;
@@ -127,54 +128,29 @@ class OrbSlam2Adapter final : public algorithm::Algorithm {
     }
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
-        const auto camera = [&](std::uint16_t id) -> const stream::SensorInfo* {
-            const auto it = sensors.find(id);
-            return it != sensors.end() && it->second.kind == stream::SensorKind::Camera ? &it->second
-                                                                                        : nullptr;
-        };
-        const stream::SensorInfo *depth = nullptr, *pair = nullptr, *first_camera = nullptr;
-        for (const auto& [id, s] : sensors) {
-            if (s.kind == stream::SensorKind::Camera && !first_camera) first_camera = &s;
-            if (s.kind == stream::SensorKind::Depth && !depth && s.members.size() == 1 &&
-                camera(s.members[0]))
-                depth = &s;
-            if (s.kind == stream::SensorKind::StereoPair && !pair && s.members.size() == 2 &&
-                camera(s.members[0]) && camera(s.members[1]))
-                pair = &s;
-        }
-        if (!first_camera) throw std::invalid_argument("no camera in the stream");
-        mode_ = config_.mode;
-        if (mode_ == Mode::Auto) mode_ = depth ? Mode::Rgbd : pair ? Mode::Stereo : Mode::Mono;
-        if (mode_ == Mode::Rgbd && !depth)
-            throw std::invalid_argument("mode=rgbd needs a depth sensor registered to a camera");
-        if (mode_ == Mode::Stereo && !pair)
-            throw std::invalid_argument("mode=stereo needs a stereo-pair sensor of two cameras");
-
+        const algorithm::VisualRig rig = algorithm::choose_visual_rig(sensors, config_.mode);
+        mode_ = rig.mode;
         Settings s;
-        // The tracked camera: the depth's in RGB-D, else the pair's left one, else the first camera.
-        const stream::SensorInfo& left = mode_ == Mode::Rgbd ? *camera(depth->members[0])
-                                         : pair              ? *camera(pair->members[0])
-                                                             : *first_camera;
+        const stream::SensorInfo& left = *rig.camera;
         left_id_ = left.id;
         width_ = left.width, height_ = left.height;
         T_body_camera_ = stream::to_isometry(left.T_body_sensor);
         s.fps = left.rate_hz;
         s.rgb = left.format == stream::PixelFormat::Bgr8 ? 0 : 1;
         if (mode_ == Mode::Stereo) {
-            second_id_ = pair->members[1];
-            rectify(left, *camera(pair->members[1]), s);
+            second_id_ = rig.second->id;
+            rectify(left, *rig.second, s);
         } else {
             s.K = camera_matrix(left);
             s.distortion = radtan(left);
         }
         if (mode_ == Mode::Rgbd) {
-            if (depth->width != left.width || depth->height != left.height)
-                throw std::invalid_argument("the depth image is not the size of its camera's");
-            second_id_ = depth->id;
-            depth_scale_ = depth->depth_scale;
-            if (depth->format == stream::PixelFormat::Depth16 && !(depth_scale_ > 0))
+            const stream::SensorInfo& depth = *rig.second;
+            second_id_ = depth.id;
+            depth_scale_ = depth.depth_scale;
+            if (depth.format == stream::PixelFormat::Depth16 && !(depth_scale_ > 0))
                 throw std::invalid_argument("the 16-bit depth sensor has no depth scale");
-            s.depth_map_factor = depth->format == stream::PixelFormat::Depth16 ? depth_scale_ : 1.0;
+            s.depth_map_factor = depth.format == stream::PixelFormat::Depth16 ? depth_scale_ : 1.0;
             s.bf = config_.rgbd_bf;
         }
         s.features = static_cast<int>(config_.features.value_or(mode_ == Mode::Stereo ? 1200 : 1000));
@@ -402,12 +378,7 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<Config>(
      {stream::SensorKind::Depth, false, "a depth image registered to the camera (RGB-D mode)"},
      {stream::SensorKind::StereoPair, false, "a stereo pair of two cameras (stereo mode)"}},
     algorithm::ParamTable<Config>()
-        .choice("mode", &Config::mode,
-                std::vector<std::pair<std::string, Mode>>{{"auto", Mode::Auto},
-                                                          {"rgbd", Mode::Rgbd},
-                                                          {"stereo", Mode::Stereo},
-                                                          {"mono", Mode::Mono}},
-                "rgbd, stereo, mono, or auto: rgbd with a depth sensor, else stereo with a pair, else mono")
+        .choice("mode", &Config::mode, algorithm::visual_mode_names(), algorithm::kVisualModeHelp)
         .text("vocabulary", &Config::vocabulary, "the ORB vocabulary (DBoW2 text format) inside the image")
         .number_or_auto("features", &Config::features, algorithm::between(50, 20000),
                         "ORBextractor.nFeatures; auto: 1000, 1200 for stereo (upstream's TUM, EuRoC files)")

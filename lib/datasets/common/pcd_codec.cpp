@@ -67,10 +67,11 @@ void set_pcl_verbosity() {
     (void)done;
 }
 
-const char* keep(std::string text) {
-    static thread_local std::string kept;
-    kept = std::move(text);
-    return kept.c_str();
+/// The message kept in the caller's cloud (no thread_local here: LeakSanitizer's exit scan crashes on a
+/// dlopen()ed module's TLS, as in stream/image_codec.cpp).
+const char* fail(PcdCloud& out, std::string why) {
+    out.failure = std::move(why);
+    return out.failure.c_str();
 }
 
 const char* read(const std::string& path, PcdCloud& out) {
@@ -84,7 +85,7 @@ const char* read(const std::string& path, PcdCloud& out) {
     PclMessages messages;
     if (reader.readHeader(path, cloud, origin, orientation, version, data_type, data_at) < 0) {
         const std::string why = messages.reason();
-        return keep(why.empty() ? "not a PCD file PCL can read (its header)" : why);
+        return fail(out, why.empty() ? "not a PCD file PCL can read (its header)" : why);
     }
     // PCL's read() dereferences the first field: a header without FIELDS (any text file) would crash it.
     if (cloud.fields.empty()) return "not a PCD file (no FIELDS line)";
@@ -93,10 +94,10 @@ const char* read(const std::string& path, PcdCloud& out) {
         try {
             result = reader.read(path, cloud, origin, orientation, version);
         } catch (const std::exception& e) { // pcl::PCLException, std::bad_alloc
-            return keep(std::string("PCL: ") + e.what());
+            return fail(out, std::string("PCL: ") + e.what());
         }
         const std::string why = messages.reason();
-        if (result < 0 || !why.empty()) return keep(why.empty() ? "PCL cannot read its points" : why);
+        if (result < 0 || !why.empty()) return fail(out, why.empty() ? "PCL cannot read its points" : why);
     }
     if (std::size_t(cloud.row_step) * cloud.height != cloud.data.size() ||
         std::size_t(cloud.point_step) * cloud.width != cloud.row_step)

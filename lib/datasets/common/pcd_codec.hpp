@@ -19,6 +19,7 @@ struct PcdCloud {
     std::uint32_t width = 0, height = 0, point_step = 0;
     std::vector<bag::PointFieldDesc> fields;
     std::vector<std::uint8_t> data; // width * height * point_step bytes, rows one after another
+    std::string failure;            // why the last read into this failed (what `read` returns)
 };
 
 /// The table of module "pcd". Each returns nullptr, or what went wrong (no file name).

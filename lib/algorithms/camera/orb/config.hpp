@@ -1,11 +1,13 @@
 #pragma once
 // Parameters of the orb visual odometry, with their defaults (the table in orb.cpp states their ranges;
 // slam-run --list shows them).
+#include "algorithm/visual_rig.hpp"
+
 #include <string>
 
 namespace slamfuse::algorithms::orb {
 
-enum class Mode { Auto, Rgbd, Stereo, Mono };
+using Mode = algorithm::VisualMode;
 
 struct OrbConfig {
     Mode mode = Mode::Auto;

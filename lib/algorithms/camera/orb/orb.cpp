@@ -41,46 +41,17 @@ class Orb final : public algorithm::Algorithm {
     explicit Orb(const OrbConfig& config) : config_(config), extractor_(config) {}
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
-        std::vector<const stream::SensorInfo*> cameras, depths, pairs;
-        for (const auto& [id, s] : sensors) {
-            if (s.kind == stream::SensorKind::Camera) cameras.push_back(&s);
-            if (s.kind == stream::SensorKind::Depth) depths.push_back(&s);
-            if (s.kind == stream::SensorKind::StereoPair) pairs.push_back(&s);
-        }
-        const auto camera = [&](std::uint16_t id) -> const stream::SensorInfo* {
-            const auto it = sensors.find(id);
-            return it != sensors.end() && it->second.kind == stream::SensorKind::Camera ? &it->second
-                                                                                        : nullptr;
-        };
-        const stream::SensorInfo* depth = nullptr;
-        for (const auto* d : depths)
-            if (!depth && d->members.size() == 1 && camera(d->members[0])) depth = d;
-        const stream::SensorInfo* pair = nullptr;
-        for (const auto* p : pairs)
-            if (!pair && p->members.size() == 2 && camera(p->members[0]) && camera(p->members[1])) pair = p;
-        mode_ = config_.mode;
-        if (mode_ == Mode::Auto) mode_ = depth ? Mode::Rgbd : pair ? Mode::Stereo : Mode::Mono;
-        if (cameras.empty()) throw std::invalid_argument("no camera in the stream");
-        if (mode_ == Mode::Rgbd) {
-            if (!depth) throw std::invalid_argument("mode=rgbd needs a depth sensor registered to a camera");
-            const stream::SensorInfo& cam = *camera(depth->members[0]);
-            if (depth->width != cam.width || depth->height != cam.height)
-                throw std::invalid_argument("the depth image is not the size of its camera's");
-            mono_ = orb::make_mono_rig(cam);
-            left_id_ = cam.id, second_id_ = depth->id;
-            depth_scale_ = depth->depth_scale;
-            rig_camera_ = mono_.camera;
-            T_body_camera_ = mono_.T_body_camera;
-        } else if (mode_ == Mode::Stereo) {
-            if (!pair) throw std::invalid_argument("mode=stereo needs a stereo-pair sensor of two cameras");
-            stereo_ = orb::make_stereo_rig(*camera(pair->members[0]), *camera(pair->members[1]));
-            left_id_ = pair->members[0], second_id_ = pair->members[1];
+        const algorithm::VisualRig rig = algorithm::choose_visual_rig(sensors, config_.mode);
+        mode_ = rig.mode;
+        left_id_ = rig.camera->id;
+        if (mode_ == Mode::Stereo) {
+            stereo_ = orb::make_stereo_rig(*rig.camera, *rig.second);
+            second_id_ = rig.second->id;
             rig_camera_ = stereo_.camera;
             T_body_camera_ = stereo_.T_body_camera;
         } else {
-            const stream::SensorInfo& cam = pair ? *camera(pair->members[0]) : *cameras.front();
-            mono_ = orb::make_mono_rig(cam);
-            left_id_ = cam.id;
+            mono_ = orb::make_mono_rig(*rig.camera);
+            if (mode_ == Mode::Rgbd) second_id_ = rig.second->id, depth_scale_ = rig.second->depth_scale;
             rig_camera_ = mono_.camera;
             T_body_camera_ = mono_.T_body_camera;
         }
@@ -182,12 +153,7 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<OrbConfig>(
      {stream::SensorKind::Depth, false, "a depth image registered to the camera (RGB-D mode)"},
      {stream::SensorKind::StereoPair, false, "a stereo pair of two cameras (stereo mode)"}},
     algorithm::ParamTable<OrbConfig>()
-        .choice("mode", &OrbConfig::mode,
-                std::vector<std::pair<std::string, Mode>>{{"auto", Mode::Auto},
-                                                          {"rgbd", Mode::Rgbd},
-                                                          {"stereo", Mode::Stereo},
-                                                          {"mono", Mode::Mono}},
-                "rgbd, stereo, mono, or auto: rgbd with a depth sensor, else stereo with a pair, else mono")
+        .choice("mode", &OrbConfig::mode, algorithm::visual_mode_names(), algorithm::kVisualModeHelp)
         .integer("features", &OrbConfig::features, between(50, 20000), "ORB features a frame")
         .number("scale_factor", &OrbConfig::scale_factor, algorithm::above_up_to(1, 2),
                 "pyramid scale between levels")
