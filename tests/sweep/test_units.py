@@ -286,5 +286,29 @@ class PaperPlotBaseline(unittest.TestCase):
             self.assertIn("the unperturbed runs, delta = 0", open(os.path.join(out, "report.html")).read())
 
 
+class MarkdownTable(unittest.TestCase):
+    """markdown.py on a hand-written summary: values sorted, algorithms side by side in the summary's order,
+    mm, failures."""
+
+    def test_table(self):
+        tmp = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, tmp)
+        head = ("algorithm,dataset,perturbation,param,value,repeats,done,failures,failure,ate_rmse_mean,"
+                "ate_rmse_std,rpe_rmse_mean,compute_mean_ms,quality_metric,quality_mean,wall_s_mean\n")
+        rows = ["b,d,brightness,delta,10,2,2,1,partial,0.0125,0.0005,,20.04,mean_intensity,140.26,1\n",
+                "a,d,brightness,delta,10,2,2,0,none,0.004,0,,30,mean_intensity,140.26,1\n",
+                "a,d,brightness,delta,-5,2,2,2,total,,,,,mean_intensity,99.94,1\n",
+                "a,other,brightness,delta,-5,2,2,0,none,1,0,,1,mean_intensity,1,1\n"]
+        path = os.path.join(tmp, "summary.csv")
+        write(path, head + "".join(rows))
+        out = subprocess.run([sys.executable, os.path.join(SCRIPTS, "markdown.py"), path, "d"],
+                             capture_output=True, text=True, check=True).stdout.splitlines()
+        self.assertEqual(out, [
+            "| brightness delta | mean_intensity | b ATE mm (std) | a ATE mm (std) | b compute ms | a compute ms |",
+            "|---|---|---|---|---|---|",
+            "| -5 | 99.9 | - | -, 2/2 failed | - | - |",
+            "| 10 | 140.3 | 12.50 (0.50), 1/2 failed | 4.00 (0.00) | 20.0 | 30.0 |"])
+
+
 if __name__ == "__main__":
     unittest.main()
