@@ -1,46 +1,48 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # Benchmark of slam-eval file mode (issue 4): fr2_desk_ORB.txt against the full fr2/desk ground truth
-# (20957 poses), APE + RPE in metres with --all-pairs; KITTI 00 with --kitti. The baseline, measured in the
-# same run, is the time to just parse the two files. Writes bench/results/eval.json and prints a table.
+# (20957 poses), APE + RPE in metres with --all-pairs; KITTI 00 with --kitti. In process (slam-eval-bench,
+# 21 runs): parse, metrics, and both; the baseline, in the same run, is the time to just parse the two
+# files. The whole command (process start included, 11 runs) against /bin/true. Each time is the median
+# with the 25th..75th percentiles. Writes bench/results/eval.json and prints a table.
 # Usage: scripts/bench-eval.sh BUILD_DIR
-set -eu
-BUILD=${1:-build}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-DATA=${SLAM_DATA:-$ROOT/../shared/data}
-OUT=$ROOT/bench/results/eval.json
-mkdir -p "$ROOT/bench/results"
-cmake --build "$BUILD" --target slam-eval slam-eval-bench >/dev/null
+. "$(dirname "$0")/bench-common.sh"
+cmake --build "$build" --target slam-eval slam-eval-bench > /dev/null
+tum=$(need_data tum/rgbd_dataset_freiburg2_desk)
+kitti=$(need_data kitti/odometry/dataset/poses)
+estimates=$(need_data estimates)
+"$bin/slam-eval-bench" "$data" 21 > "$tmp/cases.json"
 
-CASES=$("$BUILD/bin/slam-eval-bench" "$DATA" 21)
+python3 - "$root/bench/results/eval.json" "$tmp/cases.json" "$bin/slam-eval" "$tum" "$kitti" "$estimates" <<'PY'
+import json, statistics, sys
+from bench_stats import timed
+out, cases_path, slam_eval, tum, kitti, estimates = sys.argv[1:]
+cases = json.load(open(cases_path))
 
-# The whole tool, process start included: median of 11 runs.
-cli_ms() {
-    python3 - "$@" <<'PY'
-import subprocess, sys, time
-t = []
-for _ in range(11):
-    s = time.perf_counter()
-    subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    t.append((time.perf_counter() - s) * 1000)
-print("%.3f" % sorted(t)[len(t) // 2])
-PY
-}
-TUM_CLI=$(cli_ms "$BUILD/bin/slam-eval" --json --gt "$DATA/tum/rgbd_dataset_freiburg2_desk/groundtruth.txt" \
-    --est "$DATA/estimates/fr2_desk_ORB.txt" --rpe-delta 1 --rpe-unit m --all-pairs)
-KITTI_CLI=$(cli_ms "$BUILD/bin/slam-eval" --json --gt "$DATA/kitti/odometry/dataset/poses/00.txt" \
-    --est "$DATA/estimates/KITTI_00_ORB.txt" --kitti)
-TRUE_CLI=$(cli_ms /bin/true)
+def whole(cmd):
+    """ms of the whole command over 11 runs: median, p25, p75."""
+    t = sorted(1000 * timed(cmd) for _ in range(11))
+    q = statistics.quantiles(t, n=4, method="inclusive")
+    return {"ms": q[1], "p25_ms": q[0], "p75_ms": q[2]}
 
-python3 - "$OUT" "$TUM_CLI" "$KITTI_CLI" "$TRUE_CLI" "$CASES" <<'PY'
-import json, sys
-out, tum_cli, kitti_cli, true_cli, cases = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), json.loads(sys.argv[5])
-cases[0]["cli_ms"], cases[1]["cli_ms"] = tum_cli, kitti_cli
+commands = [f"{slam_eval} --json --gt {tum}/groundtruth.txt --est {estimates}/fr2_desk_ORB.txt --rpe-delta 1 "
+            "--rpe-unit m --all-pairs",
+            f"{slam_eval} --json --gt {kitti}/00.txt --est {estimates}/KITTI_00_ORB.txt --kitti"]
+for case, cmd in zip(cases, commands):
+    case["cli"] = whole(cmd)
+true = whole("/bin/true")
 result = {"benchmark": "eval", "target": "fr2/desk case under 50 ms (evo documents 0.735 s for APE alone)",
-          "process_start_ms": true_cli, "cases": cases}
+          "process_start": true, "cases": cases}
 json.dump(result, open(out, "w"), indent=1)
-print("%-42s %9s %9s %9s %11s %9s %8s" % ("case", "parse ms", "metric ms", "total ms", "total/parse", "cli ms", "pairs"))
+
+def t(c, name):
+    return f'{c[name + "_ms"]:.2f} ({c[name + "_p25_ms"]:.2f}..{c[name + "_p75_ms"]:.2f})'
+
+print("| case | parse (baseline) | metrics | parse + metrics | / baseline | whole command |")
+print("|---|---|---|---|---|---|")
 for c in cases:
-    print("%-42s %9.2f %9.2f %9.2f %11.2f %9.2f %8d" % (c["case"], c["parse_ms"], c["metrics_ms"], c["total_ms"],
-          c["total_over_parse"], c["cli_ms"], c["rpe_pairs"]))
-print("(process start of /bin/true: %.2f ms; results in %s)" % (true_cli, out))
+    cli = c["cli"]
+    print(f'| {c["case"]} ({c["est_poses"]} poses, {c["rpe_pairs"]} RPE pairs) | {t(c, "parse")} | '
+          f'{t(c, "metrics")} | {t(c, "total")} | {c["total_over_parse"]:.2f} | '
+          f'{cli["ms"]:.1f} ({cli["p25_ms"]:.1f}..{cli["p75_ms"]:.1f}) |')
+print(f'(ms: median (p25..p75); /bin/true {true["ms"]:.1f} ms; results in {out})')
 PY
