@@ -37,6 +37,7 @@ struct Node {
     std::string name;
     std::deque<Pending> queue;
     bool ready = false;
+    bool waiting = false; // in wait_for_message (wait_until_idle)
 };
 
 struct Topic {
@@ -168,11 +169,11 @@ void wait_for_message() {
     Node& node = require_node();
     State& s = state();
     std::unique_lock lock(s.mutex);
-    if (!node.ready) {
-        node.ready = true;
-        s.changed.notify_all();
-    }
+    node.ready = true;
+    node.waiting = true;
+    s.changed.notify_all(); // ready, and perhaps the last node to go idle
     s.changed.wait(lock, [&] { return !node.queue.empty() || s.shut_down; });
+    node.waiting = false;
 }
 
 bool ok() {
@@ -238,6 +239,18 @@ std::string wait_until(const std::function<bool()>& done) {
     State& s = state();
     std::unique_lock lock(s.mutex);
     s.changed.wait(lock, [&] { return !s.fault.empty() || done(); });
+    return s.fault;
+}
+
+std::string wait_until_idle() {
+    State& s = state();
+    std::unique_lock lock(s.mutex);
+    s.changed.wait(lock, [&] {
+        if (!s.fault.empty()) return true;
+        for (const auto& node : s.nodes)
+            if (!node->waiting || !node->queue.empty()) return false;
+        return true;
+    });
     return s.fault;
 }
 

@@ -1,6 +1,7 @@
 // The ROS stand-in's own checks, run when an image that uses it is built (a failure fails the build): two
 // nodes in lock step (a driver publishes, a relay node's callback republishes, a counting node's Rate loop
-// answers), parameters read with their types, and the faults the README promises.
+// answers), a node that answers only every second input (the driver waits until the nodes are idle),
+// parameters read with their types, and the faults the README promises.
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
 
@@ -55,6 +56,32 @@ int sum_main(int argc, char** argv) {
             std_msgs::Float64 message;
             message.data = sum;
             out.publish(message);
+        }
+        rate.sleep();
+    }
+    return 0;
+}
+
+// A node that answers every second input only, after some work: the driver cannot wait for an answer that
+// does not come, and waits until the pipeline is idle instead (wait_until_idle).
+std::size_t every_other_taken = 0;
+int every_other_main(int argc, char** argv) {
+    ros::init(argc, argv, "every_other");
+    ros::NodeHandle nh;
+    std::size_t seen = 0;
+    ros::Subscriber in = nh.subscribe<std_msgs::Float64>(
+        "/every_other_in", 1, +[](const std_msgs::Float64ConstPtr&) { ++every_other_taken; });
+    ros::Publisher out = nh.advertise<std_msgs::Float64>("/every_other", 1);
+    ros::Rate rate(100);
+    while (ros::ok()) {
+        ros::spinOnce();
+        for (; seen < every_other_taken; ++seen) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2)); // work, while the driver waits
+            if (seen % 2 == 1) {
+                std_msgs::Float64 message;
+                message.data = static_cast<double>(seen);
+                out.publish(message);
+            }
         }
         rate.sleep();
     }
@@ -117,8 +144,22 @@ int main() {
     }
     expect(in_step && answer == 10 + 50 * 51, "50 inputs in lock step through two nodes: sum 2560");
 
-    ros::standin::start_node("stuck", stuck_main);
+    std::size_t every_other_answers = 0;
+    ros::standin::listen("/every_other", typeid(std_msgs::Float64),
+                         [&](const ros::standin::Message&) { ++every_other_answers; });
+    ros::standin::start_node("every_other", every_other_main);
     expect(ros::standin::wait_for_nodes(3).empty(), "a third node starts");
+    bool idle_in_step = true;
+    for (std::size_t i = 1; i <= 20; ++i) {
+        ros::standin::publish("/every_other_in", typeid(std_msgs::Float64), number(double(i)));
+        idle_in_step = idle_in_step && ros::standin::wait_until_idle().empty() &&
+                       every_other_answers == i / 2 && every_other_taken == i;
+    }
+    expect(idle_in_step, "20 inputs to a node answering every second one, waited for by wait_until_idle: "
+                         "10 answers, each in step");
+
+    ros::standin::start_node("stuck", stuck_main);
+    expect(ros::standin::wait_for_nodes(4).empty(), "a fourth node starts");
     ros::standin::publish("/stuck", typeid(std_msgs::Float64), number(1));
     bool overflow = false;
     try {
@@ -140,7 +181,7 @@ int main() {
 
     ros::standin::set_param("resolution", 0.5);
     ros::standin::start_node("bad_param", bad_param_main);
-    const std::string fault = ros::standin::wait_for_nodes(4); // bad_param never gets there
+    const std::string fault = ros::standin::wait_for_nodes(5); // bad_param never gets there
     expect(fault == "bad_param: parameter resolution is '0.5', not an integer",
            "an int parameter set to 0.5: the node's fault reaches the driver (" + fault + ")");
     std::fflush(stdout);

@@ -62,6 +62,11 @@ void start_node(const std::string& name, int (*main)(int, char**));
 /// Waits until `done()` (checked under the progress lock, after every delivery to a listen()er and every
 /// change of a node's state) or a fault; returns the fault's text, empty if none.
 std::string wait_until(const std::function<bool()>& done);
+/// Waits until every node waits for a message with none queued for it (in spin or Rate::sleep): what the
+/// driver last published has gone through the whole pipeline, whatever each node did or did not publish;
+/// or a fault. Returns the fault's text, empty if none. A node that waits otherwise (polls, sleeps) is
+/// never idle.
+std::string wait_until_idle();
 /// Waits until `count` nodes have reached their spin (or first spinOnce / Rate::sleep: they have
 /// subscribed), or a fault; returns the fault's text, empty if none.
 std::string wait_for_nodes(std::size_t count);
