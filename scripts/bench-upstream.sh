@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The seed LiDAR systems themselves (in their images, through slam-run --image) beside their built-in
-# counterparts, in one run on this machine: kiss vs KISS-ICP, loam vs F-LOAM and vs A-LOAM (loam runs once).
+# counterparts, in one run on this machine: kiss vs KISS-ICP, loam vs F-LOAM, vs A-LOAM and vs LeGO-LOAM
+# (loam runs once).
 # 1. The 40-frame KITTI raw slice, REPEATS times (default 3): ATE after SE(3) and unaligned (nearest
 #    association within 30 ms: the Velodyne stamps trail the OXTS ones by ~18 ms), per-frame compute
 #    (median, p95: slam-run's timing records, the algorithm's own processing alone), peak memory (of the
@@ -14,14 +15,14 @@
 # single-threaded one, its CPU time hardly). Both run on the same 2 cores (the container is not pinned;
 # neither is slam-run).
 # Usage: scripts/bench-upstream.sh BUILD_DIR -> bench/results/upstream.json and tables on stdout.
-# Needs the images (make image-kiss-icp image-floam image-aloam). SYNTH_FRAMES shortens the corridors for a
+# Needs the images (make image-kiss-icp image-floam image-aloam image-lego-loam). SYNTH_FRAMES shortens the corridors for a
 # quick check.
 . "$(dirname "$0")/bench-common.sh"
 DOCKER_HOST=$("$root/scripts/docker/host.sh" "$build/docker")
 export DOCKER_HOST
 repeats=${REPEATS:-3}
 frames=${SYNTH_FRAMES:-1000}
-pairs=("kiss kiss-icp" "loam floam" "loam aloam")
+pairs=("kiss kiss-icp" "loam floam" "loam aloam" "loam lego-loam")
 algorithms=$(printf '%s\n' "${pairs[@]}" | tr ' ' '\n' | awk '!seen[$0]++')
 "$bin/slam-convert" kitti --no-images "$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync" -o "$tmp/kitti.slf"
 "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames "$frames" --beams 64 \

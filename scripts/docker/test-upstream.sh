@@ -235,6 +235,11 @@ orb_slam2() {
 # field of view: its 64-line scan registration is KITTI's sensor's (upstream's HDL_64 launch file).
 aloam() { lidar aloam aloam 64; }
 
+# lego-loam: deterministic (lock step per scan until its four nodes are idle, GTSAM without TBB), on a
+# 64-beam corridor with the HDL-64E's field of view: its hdl64 preset, the one KITTI's sensor takes (the
+# stream's 64 beams pick it). The ATE is of its final trajectory (the key poses), as slam-eval takes it.
+lego_loam() { lidar lego-loam lego-loam 64; }
+
 # lsd-slam: a camera system (monocular, direct). Multi-threaded (mapping and the constraint search run
 # beside tracking), so runs differ: the bounds in images/lsd-slam/bounds are the spread of repeated runs
 # (README). Monocular scale is arbitrary: the ATE after Sim(3), of the final poses (after finalize()).
@@ -270,6 +275,7 @@ for name in "$@"; do
   kiss-icp) kiss_icp ;;
   floam) floam ;;
   aloam) aloam ;;
+  lego-loam) lego_loam ;;
   orb-slam2) orb_slam2 ;;
   lsd-slam) lsd_slam ;;
   *) echo "FAIL  no test for $name"; fails=$((fails + 1)) ;;

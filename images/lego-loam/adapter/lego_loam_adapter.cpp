@@ -23,7 +23,7 @@
 // Parameters (README.md): `sensor` (vlp16, hdl32, hdl64; auto by the stream's beams) picks the constants of
 // upstream's utility.h, each of which `n_scan`, `horizon_scan`, `ang_res_y`, `ang_bottom`,
 // `ground_scan_ind` overrides; `use_cloud_ring` (rows from the points' rings, upstream's default, else from
-// their elevation) and `loop_closure`.
+// their elevation), `loop_closure` and `final_trajectory`.
 // Answers T_world_body = T_body_lidar T_world_lidar T_body_lidar^-1 at the record's stamp, T_world_lidar
 // transformFusion's pose in LiDAR axes (world: the first scan's LiDAR frame; identity for the first scan,
 // on which LeGO initialises); finish(): mapOptimization's key poses (cloudKeyPoses6D) as the final
@@ -57,6 +57,7 @@ struct Config {
     std::optional<double> n_scan, horizon_scan, ang_res_y, ang_bottom, ground_scan_ind;
     bool use_cloud_ring = true;
     bool loop_closure = false;
+    bool final_trajectory = true;
 };
 
 /// upstream's utility.h: VLP-16 (its values), HDL-32E (its commented block); HDL-64E: the author's values
@@ -152,6 +153,7 @@ class LegoLoamAdapter final : public algorithm::Algorithm {
 
     std::vector<algorithm::FinalPose> finish() override {
         std::vector<algorithm::FinalPose> poses;
+        if (!config_.final_trajectory || first_) return poses; // off, or no scan came
         for (const lego::KeyPose& key : lego::key_poses()) {
             // the key pose's time is its scan's stamp through toSec(): the nearest frame within 1 us
             const auto stamp = static_cast<std::int64_t>(std::llround(key.stamp_s * 1e9));
@@ -211,6 +213,9 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<Config>(
               "rows from the points' rings (upstream's default), else from their elevation")
         .flag("loop_closure", &Config::loop_closure,
               "upstream's ICP loop closure (off in upstream's utility.h), once a second of sensor time")
+        .flag("final_trajectory", &Config::final_trajectory,
+              "after the last scan, mapOptimization's key poses as the final trajectory (false: none, so "
+              "slam-eval evaluates the per-scan poses)")
         .check([](const Config& c) {
             for (const auto& v : {c.n_scan, c.horizon_scan, c.ground_scan_ind})
                 if (v && *v != std::floor(*v))
