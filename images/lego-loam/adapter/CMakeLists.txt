@@ -9,8 +9,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 find_package(slamfuse 0.1 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common filters kdtree registration) # not io: its VTK wants MPI
-find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(PCL REQUIRED COMPONENTS common filters kdtree search) # not io: its VTK wants MPI
+# pcl_registration (mapOptimization's ICP, precompiled there for PointXYZI) by name: its CMake component
+# brings features, 2d and so VTK's config, which fails without MPI.
+find_library(PCL_REGISTRATION pcl_registration REQUIRED)
+# OpenCV's core alone: Debian's libopencv-core-dev has no CMake config (libopencv-dev, all of OpenCV, has).
+find_library(OPENCV_CORE opencv_core REQUIRED)
+find_path(OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 find_package(GTSAM 4.2 REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -41,8 +46,8 @@ function(lego_node name source entry)
   target_compile_definitions(${name} PRIVATE main=${entry})
   target_compile_options(${name} PRIVATE -O3) # upstream's flags
   target_include_directories(${name} PRIVATE ${LEGO_SOURCE}/LeGO-LOAM/include ${CMAKE_CURRENT_BINARY_DIR}/msgs
-                             ${PCL_INCLUDE_DIRS})
-  target_link_libraries(${name} PRIVATE ros_standin ${ROSTIME} ${PCL_LIBRARIES} ${OpenCV_LIBS} gtsam Eigen3::Eigen)
+                             ${PCL_INCLUDE_DIRS} ${OPENCV_INCLUDE})
+  target_link_libraries(${name} PRIVATE ros_standin ${ROSTIME} ${PCL_LIBRARIES} ${PCL_REGISTRATION} ${OPENCV_CORE} gtsam Eigen3::Eigen)
   set(exports "\"${entry}(int, char**)\";")
   foreach(extra ${ARGN})
     string(APPEND exports " \"${extra}\";")

@@ -1,7 +1,8 @@
 // The ROS stand-in's own checks, run when an image that uses it is built (a failure fails the build): two
 // nodes in lock step (a driver publishes, a relay node's callback republishes, a counting node's Rate loop
-// answers), a node that answers only every second input (the driver waits until the nodes are idle),
-// parameters read with their types, and the faults the README promises.
+// answers; the relay's NodeHandle private, with absolute names), a node that answers only every second input
+// (the driver waits until the nodes are idle), parameters read with their types, and the faults the README
+// promises.
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
 
@@ -25,9 +26,15 @@ void relay(const std_msgs::Float64ConstPtr& in) {
     out.data = in->data * 2; // the relay doubles
     relay_out.publish(out);
 }
+std::string relative_fault; // what a relative name on the relay's private NodeHandle gave
 int relay_main(int argc, char** argv) {
     ros::init(argc, argv, "relay");
-    ros::NodeHandle nh;
+    ros::NodeHandle nh("~"); // a private handle, absolute names (as LeGO-LOAM's nodes)
+    try {
+        nh.advertise<std_msgs::Float64>("relative", 1);
+    } catch (const ros::standin::Fault& e) {
+        relative_fault = e.what();
+    }
     relay_out = nh.advertise<std_msgs::Float64>("/doubled", 1);
     ros::Subscriber in = nh.subscribe<std_msgs::Float64>("/input", 1, relay);
     ros::spin();
@@ -143,6 +150,9 @@ int main() {
         in_step = in_step && fault.empty();
     }
     expect(in_step && answer == 10 + 50 * 51, "50 inputs in lock step through two nodes: sum 2560");
+    expect(relative_fault == "relay: the relative name 'relative' on a private NodeHandle (\"~\"): the ROS "
+                             "stand-in takes absolute names there",
+           "a private NodeHandle takes absolute names (the relay's) and refuses a relative one");
 
     std::size_t every_other_answers = 0;
     ros::standin::listen("/every_other", typeid(std_msgs::Float64),

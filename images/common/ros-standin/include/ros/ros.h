@@ -6,7 +6,9 @@
 //     function taking the message's ConstPtr), advertise
 //   ros::Publisher: publish (the message copied once and shared), getNumSubscribers, getTopic
 //   console macros (ros/console.h), ROS_BREAK / ROS_ASSERT (ros/assert.h)
-// Not here (a node using them does not compile): services, timers, private or namespaced node handles,
+// A private NodeHandle ("~") takes absolute names only (LeGO-LOAM's nodes use one so): a relative name on it
+// would resolve under the node's name, and is a Fault.
+// Not here (a node using them does not compile): services, timers, namespaced node handles,
 // remapping, latching, subscriber callbacks of other signatures, setParam, Time::now() under simulated
 // time. A Subscriber is only a handle: dropping it does not unsubscribe.
 #include "ros/assert.h"
@@ -88,11 +90,13 @@ class Subscriber {
 
 class NodeHandle {
   public:
-    /// Only the global namespace: a private ("~") or named handle would resolve names differently.
-    explicit NodeHandle(const std::string& ns = std::string()) {
-        if (!ns.empty() && ns != "/")
+    /// The global namespace, or the private one ("~") with absolute names only: a named handle, or a
+    /// relative name on a private one, would resolve under another namespace.
+    explicit NodeHandle(const std::string& ns = std::string()) : private_(ns == "~") {
+        if (!ns.empty() && ns != "/" && ns != "~")
             throw standin::Fault(standin::node_name() + ": NodeHandle(\"" + ns +
-                                 "\"): the ROS stand-in has only the global namespace");
+                                 "\"): the ROS stand-in has only the global namespace (and \"~\" with "
+                                 "absolute names)");
         standin::node_name(); // a NodeHandle before ros::init is a Fault, as in ROS
     }
 
@@ -135,6 +139,7 @@ class NodeHandle {
     template <class M>
     Subscriber subscribe(const std::string& topic, std::uint32_t queue_size,
                          void (*callback)(const boost::shared_ptr<const M>&)) const {
+        absolute_if_private(topic);
         standin::subscribe(topic, typeid(M), queue_size, [callback](const standin::Message& message) {
             callback(boost::static_pointer_cast<const M>(message));
         });
@@ -143,6 +148,7 @@ class NodeHandle {
     template <class M, class C>
     Subscriber subscribe(const std::string& topic, std::uint32_t queue_size,
                          void (C::*callback)(const boost::shared_ptr<const M>&), C* object) const {
+        absolute_if_private(topic);
         standin::subscribe(topic, typeid(M), queue_size, [callback, object](const standin::Message& message) {
             (object->*callback)(boost::static_pointer_cast<const M>(message));
         });
@@ -150,14 +156,24 @@ class NodeHandle {
     }
 
     template <class M> Publisher advertise(const std::string& topic, std::uint32_t /*queue_size*/) const {
+        absolute_if_private(topic);
         standin::advertise(topic, typeid(M));
         return Publisher(topic, typeid(M));
     }
 
   private:
-    static std::string global(const std::string& name) {
+    std::string global(const std::string& name) const {
+        absolute_if_private(name);
         return !name.empty() && name[0] == '/' ? name.substr(1) : name;
     }
+    void absolute_if_private(const std::string& name) const {
+        if (private_ && (name.empty() || name[0] != '/'))
+            throw standin::Fault(
+                standin::node_name() + ": the relative name '" + name +
+                "' on a private NodeHandle (\"~\"): the ROS stand-in takes absolute names there");
+    }
+
+    bool private_ = false;
     [[noreturn]] static void wrong_type(const std::string& name, const std::string& text,
                                         const char* wanted) {
         throw standin::Fault(standin::node_name() + ": parameter " + name + " is '" + text + "', not " +
