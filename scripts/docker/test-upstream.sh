@@ -237,8 +237,17 @@ aloam() { lidar aloam aloam 64; }
 
 # lego-loam: deterministic (lock step per scan until its four nodes are idle, GTSAM without TBB), on a
 # 64-beam corridor with the HDL-64E's field of view: its hdl64 preset, the one KITTI's sensor takes (the
-# stream's 64 beams pick it). The ATE is of its final trajectory (the key poses), as slam-eval takes it.
-lego_loam() { lidar lego-loam lego-loam 64; }
+# stream's 64 beams pick it). The ATE is of its final trajectory (the key poses), as slam-eval takes it;
+# then the KITTI slice again without it (final_trajectory=false): the per-scan poses, their own bounds.
+lego_loam() {
+  lidar lego-loam lego-loam 64
+  built lego-loam > /dev/null || return 0
+  run_args=(--param final_trajectory=false)
+  eval_args=(--associate nearest --max-dt 0.03)
+  sequence lego-loam lego-loam kitti_online "$dir/kitti.slf" 40 "the KITTI raw slice, per-scan poses (final_trajectory=false)"
+  run_args=()
+  eval_args=()
+}
 
 # lsd-slam: a camera system (monocular, direct). Multi-threaded (mapping and the constraint search run
 # beside tracking), so runs differ: the bounds in images/lsd-slam/bounds are the spread of repeated runs

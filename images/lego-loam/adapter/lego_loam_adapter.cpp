@@ -85,7 +85,7 @@ class LegoLoamAdapter final : public algorithm::Algorithm {
 
     void init(const std::map<std::uint16_t, stream::SensorInfo>& sensors) override {
         if (sensors.size() != 1)
-            throw std::invalid_argument("lego-loam takes exactly one LiDAR; the stream describes " +
+            throw std::invalid_argument("exactly one LiDAR is taken; the stream describes " +
                                         std::to_string(sensors.size()));
         const stream::SensorInfo& lidar = sensors.begin()->second;
         Sensor sensor = config_.sensor;
@@ -96,7 +96,7 @@ class LegoLoamAdapter final : public algorithm::Algorithm {
                      : beams == 64 ? Sensor::Hdl64
                                    : Sensor::Auto;
             if (sensor == Sensor::Auto && !config_.n_scan)
-                throw std::invalid_argument("lego-loam has presets for 16, 32 and 64 beams; the LiDAR has " +
+                throw std::invalid_argument("the presets are for 16, 32 and 64 beams; the LiDAR has " +
                                             std::to_string(beams) +
                                             " (set --param sensor, or n_scan and the rest)");
         }
@@ -108,7 +108,7 @@ class LegoLoamAdapter final : public algorithm::Algorithm {
         if (config_.ang_bottom) params.ang_bottom = *config_.ang_bottom;
         if (config_.ground_scan_ind) params.groundScanInd = static_cast<int>(*config_.ground_scan_ind);
         if (params.groundScanInd >= params.N_SCAN)
-            throw std::invalid_argument("lego-loam: ground_scan_ind " + std::to_string(params.groundScanInd) +
+            throw std::invalid_argument("ground_scan_ind " + std::to_string(params.groundScanInd) +
                                         " is not below n_scan " + std::to_string(params.N_SCAN));
         params.useCloudRing = config_.use_cloud_ring;
         params.loopClosureEnableFlag = config_.loop_closure;
