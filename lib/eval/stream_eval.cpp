@@ -176,12 +176,19 @@ Summary evaluate_stream(stream::Reader& reader, const StreamEvalConfig& config, 
     if (c.normalised > 0)
         summary.warnings.push_back(std::to_string(c.normalised) +
                                    " poses had a quaternion of norm off 1 by more than 1e-3: normalised");
-    const bool use_final = !c.est_final.empty();
+    if (config.poses == PoseChoice::Final && c.est_final.empty())
+        throw std::invalid_argument("the stream has no final estimates (--poses final)");
+    const bool use_final =
+        config.poses == PoseChoice::Final || (config.poses == PoseChoice::Auto && !c.est_final.empty());
     const geometry::Trajectory& est = use_final ? c.est_final : c.est;
     const std::vector<std::uint64_t>& est_frames = use_final ? c.est_final_frames : c.est_frames;
     if (use_final)
         summary.warnings.push_back("evaluating the " + std::to_string(est.size()) +
                                    " final (optimised) estimates");
+    else if (!c.est_final.empty())
+        summary.warnings.push_back("evaluating the " + std::to_string(est.size()) +
+                                   " online estimates (the " + std::to_string(c.est_final.size()) +
+                                   " final ones left out)");
 
     if (!est.empty() && !c.gt.empty()) {
         // A run too short to evaluate (a crash after two frames) still gets its failure detected and its

@@ -12,8 +12,13 @@ struct Record;
 
 namespace slamfuse::eval {
 
+/// Which estimates are evaluated: the final (optimised) ones when the stream has any, else the online
+/// ones (Auto); or either, asked for.
+enum class PoseChoice { Auto, Online, Final };
+
 struct StreamEvalConfig {
     TrajectoryConfig trajectory;
+    PoseChoice poses = PoseChoice::Auto;
     FailureCriteria failure;
     bool input_metrics = true;
     int orb_features = 1000;
@@ -21,7 +26,7 @@ struct StreamEvalConfig {
 };
 
 /// Reads the stream to its end. Ground truth: the poses of the first ground-truth sensor; estimates:
-/// the estimated-pose records (only those flagged final when there are any). Per frame: timing records
+/// the estimated-pose records (those flagged final, or the others: `poses`). Per frame: timing records
 /// (wall time), perturbations, events, and input metrics of images, depth images and point clouds.
 /// With `emit`, every record is forwarded as it is read, and a metric record per estimated frame
 /// (ape, rpe, input metrics, compute_ms) is added before the output is finished. A stream fault

@@ -23,6 +23,7 @@ constexpr int kFrames = 10;
 int frames_written = kFrames;
 double frame5_qw = 1;     // w of the estimate's quaternion at frame 5 (x = y = z = 0)
 bool transported = false; // frame f's timing also reports 3 (f + 1) ms of CPU, 2 (f + 1) ms of transport
+bool with_final = false;  // after the frames, a final trajectory: each frame's estimate 0.3 m to the side
 
 /// Camera 16x8: left half 0, right half 100 (brightness 50, contrast 50; Sobel x gives 4 x 100 on the
 /// two columns beside the edge: Tenengrad 2 x 8 x 400 / 128 = 50). Depth 4x2 with 2 of 8 pixels empty.
@@ -73,6 +74,10 @@ void write_test_stream(const std::string& path, bool finish) {
                     Timing{ms, transported ? 3 * ms : 0, transported ? 2 * ms : 0, (f + 1) * 1024LL * 1024});
             if (f == 8) w.write(meta(4), Event{EventKind::Crashed, "segfault"});
         }
+        for (int f = 0; with_final && f < frames_written; ++f)
+            w.write(RecordType::EstimatedPose,
+                    RecordMeta{4, std::uint64_t(f), 1'000'000'000 + f * 100'000'000LL},
+                    encode(PoseRecord{{{1.0 * f, 0.3, 0}, {0, 0, 0, 1}}, kPoseFinal}));
         if (finish) w.finish();
     }
     ::close(fd);
@@ -263,6 +268,40 @@ TEST_CASE(
     CHECK(bad.exit_code == 1);
     CHECK(bad.err.find("slam-eval: error: estimated pose at byte ") == 0);
     CHECK(bad.err.find(": quaternion norm 2.000000 is not 1") != std::string::npos);
+}
+
+TEST_CASE("stream mode: --poses picks the final (optimised) or the online estimates") {
+    const std::string dir = test::temp_dir();
+    with_final = true;
+    write_test_stream(dir + "/final.slf", true);
+    with_final = false;
+    write_test_stream(dir + "/online.slf", true);
+    const auto eval = [&](const std::string& args, const std::string& file) {
+        return test::sh(test::bin("slam-eval") + " --json --align none " + args + " -i " + dir + "/" + file);
+    };
+    const auto ape = [](const test::Run& r) {
+        return json::parse(r.out)["ape"]["trans"]["rmse"].get<double>();
+    };
+    // Online estimates 0.1 m beside the truth, final ones 0.3 m: the figure says which were evaluated.
+    const test::Run automatic = eval("", "final.slf"), online = eval("--poses online", "final.slf"),
+                    final = eval("--poses final", "final.slf");
+    REQUIRE(automatic.exit_code == 0);
+    REQUIRE(online.exit_code == 0);
+    REQUIRE(final.exit_code == 0);
+    CHECK(ape(automatic) == doctest::Approx(0.3));
+    CHECK(automatic.err.find("evaluating the 10 final (optimised) estimates") != std::string::npos);
+    CHECK(ape(final) == doctest::Approx(0.3));
+    CHECK(ape(online) == doctest::Approx(0.1));
+    CHECK(online.err.find("evaluating the 10 online estimates (the 10 final ones left out)") !=
+          std::string::npos);
+    CHECK(ape(eval("--poses online", "online.slf")) == doctest::Approx(0.1));
+
+    const test::Run none = eval("--poses final", "online.slf");
+    CHECK(none.exit_code == 2);
+    CHECK(none.err == "slam-eval: error: the stream has no final estimates (--poses final)\n");
+    const test::Run bad = eval("--poses best", "final.slf");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err == "slam-eval: error: --poses 'best': expected auto, online or final\n");
 }
 
 TEST_CASE("stream mode: --t-offset (by time), --t-start, --project-to-plane; settings in the JSON") {

@@ -23,7 +23,7 @@ namespace {
 struct Options {
     std::vector<std::string> gt, est, gt_times, est_times; // one pair per sequence
     std::string gt_format = "auto", est_format = "auto";
-    std::string associate = "auto", align = "se3", rpe_unit = "f";
+    std::string associate = "auto", align = "se3", rpe_unit = "f", poses = "auto";
     std::string t_offset, t_start, t_end, plane, subtraj_lengths;
     bool subtraj = false;
     double max_dt = 0.01, rpe_delta = 1;
@@ -74,6 +74,13 @@ eval::StreamEvalConfig config_of(const Options& o) {
             throw UsageError("--associate frame needs stream mode (no --gt/--est)");
         c.trajectory.associate = {eval::association_from_string(method), o.max_dt};
         c.trajectory.align = {eval::alignment_from_string(o.align), o.align_first};
+        if (o.poses != "auto" && file) throw UsageError("--poses needs stream mode (no --gt/--est)");
+        if (o.poses == "online")
+            c.poses = eval::PoseChoice::Online;
+        else if (o.poses == "final")
+            c.poses = eval::PoseChoice::Final;
+        else if (o.poses != "auto")
+            throw UsageError("--poses '" + o.poses + "': expected auto, online or final");
         c.trajectory.rpe.delta = o.rpe_delta;
         c.trajectory.rpe.unit = eval::delta_unit_from_string(o.rpe_unit);
         if (!o.plane.empty()) c.trajectory.plane = eval::plane_from_string(o.plane);
@@ -244,6 +251,11 @@ int main(int argc, char** argv) {
                        "use the ground truth from this absolute stamp on, seconds (evo --t_start)");
         app.add_option("--t-end", o.t_end,
                        "use the ground truth up to this absolute stamp, seconds (evo --t_end)");
+        app.add_option(
+               "--poses", o.poses,
+               "stream mode: auto (the final, optimised estimates when there are any, else the online "
+               "ones), online, final")
+            ->capture_default_str();
         app.add_option("--align", o.align, "se3, sim3, scale, posyaw (rpg: translation + yaw), origin, none")
             ->capture_default_str();
         app.add_option("--align-first", o.align_first, "estimate the alignment from the first N pairs only");
