@@ -15,19 +15,13 @@ set(ROS_STANDIN_SOURCE "" CACHE PATH "the ROS stand-in's folder")
 add_subdirectory(${ROS_STANDIN_SOURCE} ros-standin)
 find_library(ROSTIME rostime REQUIRED)
 
-# One node: upstream's src/NODE.cpp with its main renamed to ENTRY (a macro on the command line, the source
-# untouched), in a shared library that exports ENTRY alone. The three nodes define the same globals
-# (systemInited, mBuf, laserCloudCornerLast, ...): hidden, each library keeps its own.
+# One node: upstream's src/NODE.cpp (ros_standin_node: main renamed, ENTRY alone exported). The three nodes
+# define the same globals (systemInited, mBuf, laserCloudCornerLast, ...): hidden, each library keeps its own.
 function(aloam_node name source entry)
-  add_library(${name} SHARED ${ALOAM_SOURCE}/src/${source})
-  set_target_properties(${name} PROPERTIES CXX_STANDARD 17) # upstream's -std=c++11; PCL 1.13 wants 14 or later
-  target_compile_definitions(${name} PRIVATE main=${entry})
+  ros_standin_node(${name} ${ALOAM_SOURCE}/src/${source} ${entry})
   target_compile_options(${name} PRIVATE -O3 -g -Wall) # upstream's flags
   target_include_directories(${name} PRIVATE ${ALOAM_SOURCE}/include ${ALOAM_SOURCE}/src ${PCL_INCLUDE_DIRS})
-  target_link_libraries(${name} PRIVATE ros_standin ${ROSTIME} ${PCL_LIBRARIES} Ceres::ceres Eigen3::Eigen)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.map "{ global: extern \"C++\" { \"${entry}(int, char**)\"; }; local: *; };\n")
-  target_link_options(${name} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
-  install(TARGETS ${name} LIBRARY DESTINATION lib)
+  target_link_libraries(${name} PRIVATE ${ROSTIME} ${PCL_LIBRARIES} Ceres::ceres Eigen3::Eigen)
 endfunction()
 aloam_node(aloam_scan_registration scanRegistration.cpp aloam_scan_registration_main)
 aloam_node(aloam_laser_odometry laserOdometry.cpp aloam_laser_odometry_main)

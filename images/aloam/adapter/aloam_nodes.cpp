@@ -6,14 +6,13 @@
 #include <nav_msgs/Odometry.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <ros/standin.h>
+#include <ros/standin_driver.h>
 #include <sensor_msgs/PointCloud2.h>
 
 #include <boost/make_shared.hpp>
 
 #include <cmath>
 
-#include <cstdio>
-#include <iostream>
 #include <stdexcept>
 
 // The nodes' mains, renamed when their libraries were built (adapter/CMakeLists.txt).
@@ -45,22 +44,15 @@ void start_nodes(const NodeParams& params) {
     ros::standin::set_param("mapping_line_resolution", params.mapping_line_resolution);
     ros::standin::set_param("mapping_plane_resolution", params.mapping_plane_resolution);
 
-    // Upstream prints its progress with printf and std::cout, many lines a scan, and the protocol may own
-    // file descriptor 1: glibc's stdout is a variable (its manual says so), pointed at /dev/null.
-    std::fflush(stdout);
-    if (FILE* null = std::fopen("/dev/null", "w")) stdout = null;
-    std::cout.setstate(std::ios::badbit);
+    ros::standin::silence_stdout();
 
-    ros::standin::listen(
-        "/aft_mapped_to_init", typeid(nav_msgs::Odometry), [](const ros::standin::Message& m) {
-            const auto& odometry = *static_cast<const nav_msgs::Odometry*>(m.get());
-            const auto& p = odometry.pose.pose;
-            mapped.stamp = odometry.header.stamp;
-            mapped.T_world_lidar =
-                Eigen::Translation3d(p.position.x, p.position.y, p.position.z) *
-                Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
-            mapped.any = true;
-        });
+    ros::standin::listen("/aft_mapped_to_init", typeid(nav_msgs::Odometry),
+                         [](const ros::standin::Message& m) {
+                             const auto& odometry = *static_cast<const nav_msgs::Odometry*>(m.get());
+                             mapped.stamp = odometry.header.stamp;
+                             mapped.T_world_lidar = ros::standin::pose_of(odometry);
+                             mapped.any = true;
+                         });
     ros::standin::start_node("scanRegistration", aloam_scan_registration_main);
     ros::standin::start_node("laserOdometry", aloam_laser_odometry_main);
     ros::standin::start_node("laserMapping", aloam_laser_mapping_main);
@@ -72,9 +64,8 @@ Eigen::Isometry3d map_scan(const pcl::PointCloud<pcl::PointXYZI>& scan, std::int
     auto message = boost::make_shared<sensor_msgs::PointCloud2>();
     pcl::toROSMsg(scan, *message);
     message->header.frame_id = "/velodyne";
-    message->header.stamp.sec = static_cast<std::uint32_t>(stamp_ns / 1'000'000'000);
-    message->header.stamp.nsec = static_cast<std::uint32_t>(stamp_ns % 1'000'000'000);
-    const ros::Time stamp = message->header.stamp;
+    const ros::Time stamp = ros::standin::time_of_ns(stamp_ns);
+    message->header.stamp = stamp;
     ros::standin::publish("/velodyne_points", typeid(sensor_msgs::PointCloud2), message);
     // laserOdometry and laserMapping pass the stamp on through toSec() and fromSec(): a 1.3e9 s stamp
     // comes back within a microsecond, not to the nanosecond.

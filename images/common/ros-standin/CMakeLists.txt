@@ -10,6 +10,26 @@ target_include_directories(ros_standin BEFORE PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(ros_standin PUBLIC Boost::boost ${ROSTIME})
 install(TARGETS ros_standin LIBRARY DESTINATION lib)
 
+# One ROS node as a shared library of its own: SOURCE (upstream's node file, untouched) with its main renamed
+# to ENTRY (a macro on the command line), on the stand-in, exporting ENTRY and the EXPORTS alone (a version
+# script), so that the globals the nodes of one program define by the same name stay apart. C++17 (Debian's
+# message headers use std::allocator<T>::rebind, gone in C++20; PCL 1.13 wants 14 or later). The caller adds
+# upstream's flags, include folders and libraries.
+function(ros_standin_node name source entry)
+  cmake_parse_arguments(node "" "" "EXPORTS" ${ARGN})
+  add_library(${name} SHARED ${source})
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17)
+  target_compile_definitions(${name} PRIVATE main=${entry})
+  target_link_libraries(${name} PRIVATE ros_standin)
+  set(exports "\"${entry}(int, char**)\";")
+  foreach(symbol ${node_EXPORTS})
+    string(APPEND exports " \"${symbol}\";")
+  endforeach()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.map "{ global: extern \"C++\" { ${exports} }; local: *; };\n")
+  target_link_options(${name} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+  install(TARGETS ${name} LIBRARY DESTINATION lib)
+endfunction()
+
 # Its own checks (test/standin_test.cpp), run by the image build: `ros_standin_test` exits 1 on a failure.
 add_executable(ros_standin_test ${CMAKE_CURRENT_SOURCE_DIR}/test/standin_test.cpp)
 set_target_properties(ros_standin_test PROPERTIES CXX_STANDARD 17) # Debian's message headers: no C++20

@@ -36,25 +36,16 @@ add_custom_command(
     COMMENT "gencpp: cloud_msgs/cloud_info.h")
 add_custom_target(cloud_msgs_gencpp DEPENDS ${CLOUD_INFO_H})
 
-# One node: upstream's src/NODE.cpp with its main renamed to ENTRY (a macro on the command line), in a shared
-# library that exports ENTRY and the EXTRA symbols alone. The four nodes define the same names (utility.h's
-# inline globals, each class's helpers): hidden, each library keeps its own.
+# One node: upstream's src/NODE.cpp (ros_standin_node: main renamed, ENTRY and the EXTRA symbols alone
+# exported). The four nodes define the same names (utility.h's inline globals, each class's helpers):
+# hidden, each library keeps its own.
 function(lego_node name source entry)
-  add_library(${name} SHARED ${LEGO_SOURCE}/LeGO-LOAM/src/${source})
+  ros_standin_node(${name} ${LEGO_SOURCE}/LeGO-LOAM/src/${source} ${entry} EXPORTS ${ARGN})
   add_dependencies(${name} cloud_msgs_gencpp)
-  set_target_properties(${name} PROPERTIES CXX_STANDARD 17) # upstream's -std=c++11; inline variables want 17
-  target_compile_definitions(${name} PRIVATE main=${entry})
   target_compile_options(${name} PRIVATE -O3) # upstream's flags
   target_include_directories(${name} PRIVATE ${LEGO_SOURCE}/LeGO-LOAM/include ${CMAKE_CURRENT_BINARY_DIR}/msgs
                              ${PCL_INCLUDE_DIRS} ${OPENCV_INCLUDE})
-  target_link_libraries(${name} PRIVATE ros_standin ${ROSTIME} ${PCL_LIBRARIES} ${PCL_REGISTRATION} ${OPENCV_CORE} gtsam Eigen3::Eigen)
-  set(exports "\"${entry}(int, char**)\";")
-  foreach(extra ${ARGN})
-    string(APPEND exports " \"${extra}\";")
-  endforeach()
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.map "{ global: extern \"C++\" { ${exports} }; local: *; };\n")
-  target_link_options(${name} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
-  install(TARGETS ${name} LIBRARY DESTINATION lib)
+  target_link_libraries(${name} PRIVATE ${ROSTIME} ${PCL_LIBRARIES} ${PCL_REGISTRATION} ${OPENCV_CORE} gtsam Eigen3::Eigen)
 endfunction()
 lego_node(lego_image_projection imageProjection.cpp lego_image_projection_main)
 lego_node(lego_feature_association featureAssociation.cpp lego_feature_association_main)

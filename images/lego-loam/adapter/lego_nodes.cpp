@@ -9,14 +9,13 @@
 #include <pcl/point_types.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <ros/standin.h>
+#include <ros/standin_driver.h>
 #include <sensor_msgs/PointCloud2.h>
 
 #include <boost/make_shared.hpp>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -86,22 +85,15 @@ void start_nodes(const NodeParams& params) {
     set_flag("useCloudRing", params.useCloudRing);
     set_flag("loopClosureEnableFlag", params.loopClosureEnableFlag);
 
-    // Upstream prints with printf and std::cout, and the protocol may own file descriptor 1: glibc's stdout
-    // is a variable (its manual says so), pointed at /dev/null.
-    std::fflush(stdout);
-    if (FILE* null = std::fopen("/dev/null", "w")) stdout = null;
-    std::cout.setstate(std::ios::badbit);
+    ros::standin::silence_stdout();
 
-    ros::standin::listen(
-        "/integrated_to_init", typeid(nav_msgs::Odometry), [](const ros::standin::Message& m) {
-            const auto& odometry = *static_cast<const nav_msgs::Odometry*>(m.get());
-            const auto& p = odometry.pose.pose;
-            fused.stamp = odometry.header.stamp;
-            fused.T_camera_axes =
-                Eigen::Translation3d(p.position.x, p.position.y, p.position.z) *
-                Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
-            fused.any = true;
-        });
+    ros::standin::listen("/integrated_to_init", typeid(nav_msgs::Odometry),
+                         [](const ros::standin::Message& m) {
+                             const auto& odometry = *static_cast<const nav_msgs::Odometry*>(m.get());
+                             fused.stamp = odometry.header.stamp;
+                             fused.T_camera_axes = ros::standin::pose_of(odometry);
+                             fused.any = true;
+                         });
     ros::standin::start_node("imageProjection", lego_image_projection_main);
     ros::standin::start_node("featureAssociation", lego_feature_association_main);
     ros::standin::start_node("mapOptimization", lego_map_optimization_main);
@@ -122,9 +114,8 @@ std::optional<Eigen::Isometry3d> process_scan(const std::vector<ScanPoint>& scan
     auto message = boost::make_shared<sensor_msgs::PointCloud2>();
     pcl::toROSMsg(cloud, *message);
     message->header.frame_id = "velodyne";
-    message->header.stamp.sec = static_cast<std::uint32_t>(stamp_ns / 1'000'000'000);
-    message->header.stamp.nsec = static_cast<std::uint32_t>(stamp_ns % 1'000'000'000);
-    const ros::Time stamp = message->header.stamp;
+    const ros::Time stamp = ros::standin::time_of_ns(stamp_ns);
+    message->header.stamp = stamp;
     ros::standin::publish("/velodyne_points", typeid(sensor_msgs::PointCloud2), message);
     // Every node waits again with nothing queued: the scan went through imageProjection,
     // featureAssociation, transformFusion and (when upstream maps it) mapOptimization.
