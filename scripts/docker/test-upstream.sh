@@ -2,7 +2,7 @@
 # `make test-upstream`: third-party systems in their own images (images/NAME/), driven by slam-run --image
 # exactly as a user drives them: the LiDAR systems on the KITTI raw slice and on a synthetic LiDAR sequence
 # of the matching sensor, ORB-SLAM2 on the TUM fr3/teddy slice (RGB-D, mono), EuRoC V1_01 and KITTI
-# odometry 03 (stereo) and a synthetic RGB-D loop, LSD-SLAM on teddy (monocular). Per system: a pose for every frame, a complete output stream, a timing record per frame, the
+# odometry 03 (stereo) and a synthetic RGB-D loop, LSD-SLAM on teddy (monocular) and a synthetic loop seen sideways. Per system: a pose for every frame, a complete output stream, a timing record per frame, the
 # accuracy bounds of images/NAME/bounds (derived in its README), and the container removed after the run,
 # also after a failure. Then the faults: a crash inside the container (SIGSEGV sent to the adapter), a
 # hang (--frame-timeout shorter than a frame's work) and a missing image give the events and exit codes
@@ -275,6 +275,14 @@ lsd_slam() {
   min_poses=$((online + final))
   sequence lsd-slam lsd-slam teddy "$dir/teddy.slf" 157 "TUM fr3/teddy, monocular"
   check "  online and final poses: at least $online and $final" lsd_poses "$dir/lsd-slam.teddy.slf" "$online" "$final"
+  # The synthetic loop with the camera looking sideways (left, into the loop): LSD-SLAM's random depth
+  # initialisation needs motion parallel to the image plane (upstream's README); looking forward, it
+  # takes the forward motion for a pitch (images/lsd-slam/README.md, "The synthetic loop").
+  "$bin/slam-convert" synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3 \
+    --camera-yaw 90 --quiet -o "$dir/synth-side.slf"
+  min_poses=190
+  sequence lsd-slam lsd-slam synth_side "$dir/synth-side.slf" 100 "a synthetic loop, camera looking sideways (100 frames, 10 m)"
+  check "  online and final poses: at least 95 and 95" lsd_poses "$dir/lsd-slam.synth_side.slf" 95 95
   min_poses=""
   faults lsd-slam lsd-slam "$dir/teddy.slf"
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <doctest/doctest.h>
+#include <fstream>
 
 using namespace slamfuse;
 using namespace slamfuse::test;
@@ -90,14 +91,37 @@ TEST_CASE("orb rgbd and stereo: a synthetic loop against its exact ground truth"
     }
 }
 
-TEST_CASE("orb mono: teddy up to scale (Sim(3)) and a drone at rest never initialises") {
+/// Teddy (camera and depth) without its first `frames` frames: a run that starts later in the sequence.
+static std::string teddy_from(int frames) {
+    const std::string config = temp_dir() + "/teddy_from" + std::to_string(frames) + ".json";
+    std::ofstream(config) << R"({"rules": [{"kinds": ["camera", "depth"], "frames": {"ranges": [[0, )"
+                          << frames - 1 << R"(]]}, "perturb": [{"kind": "drop"}]}]})";
+    const std::string out = temp_dir() + "/teddy_from" + std::to_string(frames) + ".slam";
+    const Run r = sh(bin("slam-fuzz") + " -c '" + config + "' < '" + converted(teddy()) + "' > '" + out + "'");
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    return out;
+}
+
+TEST_CASE("orb mono: teddy up to scale (Sim(3)), never the mirrored motion, and a drone at rest never "
+          "initialises") {
     const std::string out = run_orb(converted(teddy()), "--param mode=mono");
     const RunOutput run = read_run_output(out);
     CHECK(count(run, stream::EventKind::Initialised) == 1);
     CHECK(run.poses.size() >= 140); // initialised within the first frames
     const nlohmann::json j = evaluate(out, "--align sim3");
     MESSAGE("orb mono teddy: ATE (sim3) " << ate(j) << " m, scale " << j["alignment"]["scale"]);
-    CHECK(ate(j) < 0.15);
+    // ORB-SLAM2's final trajectory on this slice: 0.0080-0.0111 m in 3 runs (docs/orb-vs-orb-slam2.md).
+    // A two-view initialisation on the mirrored motion (the bas-relief ambiguity; init_parallax_deg=1 gave
+    // it) cannot be aligned away: 0.12 m, and rotations about 177 degrees off after the alignment.
+    // Triangulating against the previous keyframe alone (mono_triangulate_keyframes=1) gives 0.016 m.
+    CHECK(ate(j) < 0.012);
+    CHECK(j["ape"]["rot_deg"]["max"].get<double>() < 10);
+    // Started at frame 60, where 1 degree of parallax also initialised mirrored.
+    const std::string later = run_orb(teddy_from(60), "--param mode=mono");
+    const nlohmann::json jl = evaluate(later, "--align sim3");
+    MESSAGE("orb mono teddy from frame 60: ATE (sim3) " << ate(jl) << " m");
+    CHECK(ate(jl) < 0.02);
+    CHECK(jl["ape"]["rot_deg"]["max"].get<double>() < 10);
     // V1_01's frames come from a drone on the ground: no parallax, so no two-view initialisation.
     const RunOutput rest = read_run_output(run_orb(converted(euroc()), "--param mode=mono"));
     CHECK(rest.poses.empty());

@@ -107,9 +107,11 @@ TEST_CASE("synthetic: every LiDAR return lies on a scene surface") {
     }
 }
 
-TEST_CASE("synthetic: depth pixels back-project onto scene surfaces, colour and stereo images are textured") {
-    const auto cfg = small(3);
-    const auto out = run(cfg);
+namespace {
+
+/// Back-projects every valid depth pixel of the run of `cfg` and requires it on a scene surface; returns how
+/// many there were.
+std::size_t depth_on_surfaces(const syn::GeneratorConfig& cfg, const test::Converted& out) {
     const auto scene = syn::build_scene(cfg.trajectory, 0.5, cfg.seed);
     const auto& depth = out.sensor("depth");
     CHECK(depth.depth_scale == 1000);
@@ -117,11 +119,11 @@ TEST_CASE("synthetic: depth pixels back-project onto scene surfaces, colour and 
     const auto [fx, fy, cx, cy] = depth.intrinsics;
     const auto frames = out.of(stream::RecordType::Depth, depth.id);
     const auto gt = out.of(stream::RecordType::GroundTruthPose, out.sensor("groundtruth").id);
-    REQUIRE(frames.size() == 4);
+    REQUIRE(frames.size() == cfg.frames);
     std::size_t valid = 0;
-    for (std::size_t f = 0; f < 4; ++f) {
+    for (std::size_t f = 0; f < frames.size(); ++f) {
         const auto img = test::image_of(*frames[f]);
-        REQUIRE(img.width == 80);
+        REQUIRE(img.width == cfg.camera.width);
         const Eigen::Isometry3d T_wc = iso(test::pose_of(*gt[f]).pose) * T_bc;
         for (std::uint32_t v = 0; v < img.height; ++v)
             for (std::uint32_t u = 0; u < img.width; ++u) {
@@ -135,7 +137,15 @@ TEST_CASE("synthetic: depth pixels back-project onto scene surfaces, colour and 
                 ++valid;
             }
     }
-    CHECK(valid > 4 * 80 * 60 / 3);
+    return valid;
+}
+
+} // namespace
+
+TEST_CASE("synthetic: depth pixels back-project onto scene surfaces, colour and stereo images are textured") {
+    const auto cfg = small(3);
+    const auto out = run(cfg);
+    CHECK(depth_on_surfaces(cfg, out) > 4 * 80 * 60 / 3);
     for (const char* name : {"rgb", "left", "right"}) {
         const auto imgs = out.of(stream::RecordType::Image, out.sensor(name).id);
         REQUIRE(imgs.size() == 4);
@@ -149,6 +159,21 @@ TEST_CASE("synthetic: depth pixels back-project onto scene surfaces, colour and 
     const auto l = test::image_of(*out.of(stream::RecordType::Image, out.sensor("left").id)[0]);
     const auto r = test::image_of(*out.of(stream::RecordType::Image, out.sensor("right").id)[0]);
     CHECK(std::memcmp(l.data, r.data, l.data_size()) != 0);
+}
+
+TEST_CASE("synthetic: --camera-yaw turns the cameras and the stereo baseline about the body's z axis") {
+    auto cfg = small(3);
+    cfg.camera_yaw_deg = 90; // looking left: optical x (right) = body forward, y (down) = -z, z = body left
+    const auto out = run(cfg);
+    const Eigen::Isometry3d T_bc = iso(out.sensor("depth").T_body_sensor);
+    Eigen::Matrix3d expected;
+    expected << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+    CHECK((T_bc.linear() - expected).norm() < 1e-9);
+    CHECK((T_bc.translation() - Eigen::Vector3d(0.3, 0, 0.5)).norm() < 1e-9);
+    // The pair 0.3 m apart along the camera's x axis, now the body's x: left 0.15 m behind the camera centre.
+    CHECK((iso(out.sensor("left").T_body_sensor).translation() - Eigen::Vector3d(0.15, 0, 0.5)).norm() < 1e-9);
+    CHECK((iso(out.sensor("right").T_body_sensor).translation() - Eigen::Vector3d(0.45, 0, 0.5)).norm() < 1e-9);
+    CHECK(depth_on_surfaces(cfg, out) > 4 * 80 * 60 / 3);
 }
 
 TEST_CASE("synthetic: a camera pixel is the mean of 2x2 rays over it, its depth the ray through its centre") {

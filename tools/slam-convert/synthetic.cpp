@@ -53,6 +53,10 @@ Subcommand add_synthetic(CLI::App& app, const Invocation& invocation) {
         ->capture_default_str();
     cmd->add_option("--width", c.camera.width, "camera image width")->capture_default_str();
     cmd->add_option("--height", c.camera.height, "camera image height")->capture_default_str();
+    cmd->add_option("--camera-yaw", c.camera_yaw_deg,
+                    "deg the cameras are turned left about the body's z axis (90: looking left)")
+        ->check(CLI::Range(-180.0, 180.0))
+        ->capture_default_str();
     cmd->parse_complete_callback([o] { complete_config(*o); }); // before any output is opened
     return conversion(
         cmd, o, invocation,

@@ -19,6 +19,7 @@ struct GeneratorConfig {
     CameraConfig camera;
     ImuConfig imu_config;
     double stereo_baseline = 0.3; // m
+    double camera_yaw_deg = 0;    // cameras turned about the body's z axis (90: looking left, the pair beside)
 };
 
 /// "lidar,rgbd,stereo,imu" (any subset) into the config's switches; throws std::invalid_argument.
@@ -29,7 +30,9 @@ void set_sensors(GeneratorConfig& config, const std::string& list);
 void use_default_view(CameraConfig& camera);
 
 /// Mounts: T_body_sensor of the LiDAR (1 m above the body), the RGB-D camera (0.3 m ahead, 0.5 m up, looking
-/// forward; optical frame x right, y down, z forward), and the stereo cameras (left, right) beside it.
+/// forward; optical frame x right, y down, z forward), and the stereo cameras (left, right) beside it; with
+/// camera_yaw_deg, the cameras' orientations and the pair's baseline turned about the body's z axis (the
+/// RGB-D camera's centre stays put).
 struct Mounts {
     Eigen::Isometry3d lidar, camera, left, right;
 };

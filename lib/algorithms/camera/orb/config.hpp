@@ -37,8 +37,13 @@ struct OrbConfig {
     int ba_window = 5; // keyframes optimised (0 = no bundle adjustment)
     int ba_iterations = 10;
     // Monocular initialisation.
-    int init_matches = 100;         // matches needed between the two first frames
-    double init_parallax_deg = 1.0; // median parallax needed
+    int init_matches = 100; // matches needed between the two first frames
+    // Median parallax needed: below about 3 degrees a short, shallow baseline can give the mirrored
+    // motion (the bas-relief ambiguity), kept for the whole run (docs/orb-vs-orb-slam2.md, section 1).
+    double init_parallax_deg = 3.0;
+    // New points of a keyframe triangulated against this many previous keyframes (ORB-SLAM2: against
+    // its covisible keyframes); the previous one alone gives short baselines.
+    int mono_triangulate_keyframes = 5;
 };
 
 } // namespace slamfuse::algorithms::orb

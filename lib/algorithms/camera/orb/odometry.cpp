@@ -282,7 +282,9 @@ void Odometry::add_keyframe(Frame& frame, const Eigen::Isometry3d& T_cw,
     }
     map_.keyframes.push_back(std::move(kf));
     const int id = static_cast<int>(map_.keyframes.size()) - 1;
-    if (mono_ && id > 0) made += triangulate_new(map_, id, id - 1, camera_, config_, sigma_);
+    if (mono_)
+        for (int older = id - 1; older >= std::max(0, id - config_.mono_triangulate_keyframes); --older)
+            made += triangulate_new(map_, id, older, camera_, config_, sigma_);
     const int dropped = bundle_adjust(map_, camera_, sigma_, bundle_);
     T_last_ = map_.keyframes.back().T_cw;
     since_keyframe_ = 0;
