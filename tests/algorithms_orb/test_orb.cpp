@@ -97,7 +97,8 @@ static std::string teddy_from(int frames) {
     std::ofstream(config) << R"({"rules": [{"kinds": ["camera", "depth"], "frames": {"ranges": [[0, )"
                           << frames - 1 << R"(]]}, "perturb": [{"kind": "drop"}]}]})";
     const std::string out = temp_dir() + "/teddy_from" + std::to_string(frames) + ".slam";
-    const Run r = sh(bin("slam-fuzz") + " -c '" + config + "' < '" + converted(teddy()) + "' > '" + out + "'");
+    const Run r =
+        sh(bin("slam-fuzz") + " -c '" + config + "' < '" + converted(teddy()) + "' > '" + out + "'");
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
     return out;
 }

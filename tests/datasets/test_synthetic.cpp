@@ -171,8 +171,10 @@ TEST_CASE("synthetic: --camera-yaw turns the cameras and the stereo baseline abo
     CHECK((T_bc.linear() - expected).norm() < 1e-9);
     CHECK((T_bc.translation() - Eigen::Vector3d(0.3, 0, 0.5)).norm() < 1e-9);
     // The pair 0.3 m apart along the camera's x axis, now the body's x: left 0.15 m behind the camera centre.
-    CHECK((iso(out.sensor("left").T_body_sensor).translation() - Eigen::Vector3d(0.15, 0, 0.5)).norm() < 1e-9);
-    CHECK((iso(out.sensor("right").T_body_sensor).translation() - Eigen::Vector3d(0.45, 0, 0.5)).norm() < 1e-9);
+    CHECK((iso(out.sensor("left").T_body_sensor).translation() - Eigen::Vector3d(0.15, 0, 0.5)).norm() <
+          1e-9);
+    CHECK((iso(out.sensor("right").T_body_sensor).translation() - Eigen::Vector3d(0.45, 0, 0.5)).norm() <
+          1e-9);
     CHECK(depth_on_surfaces(cfg, out) > 4 * 80 * 60 / 3);
 }
 

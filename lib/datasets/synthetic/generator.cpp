@@ -40,11 +40,13 @@ Mounts mounts(const GeneratorConfig& c) {
     Eigen::Matrix3d R; // columns: the optical axes x (right), y (down), z (forward) in the body frame
     R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
     const Eigen::Matrix3d yaw =
-        Eigen::AngleAxisd(c.camera_yaw_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        Eigen::AngleAxisd(c.camera_yaw_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
     m.camera = Eigen::Isometry3d::Identity();
     m.camera.linear() = yaw * R;
     m.camera.translation() = Eigen::Vector3d(0.3, 0, 0.5);
-    const Eigen::Vector3d half_baseline = yaw * Eigen::Vector3d(0, c.stereo_baseline / 2, 0); // left of the camera
+    const Eigen::Vector3d half_baseline =
+        yaw * Eigen::Vector3d(0, c.stereo_baseline / 2, 0); // left of the camera
     m.left = m.camera;
     m.left.translation() += half_baseline;
     m.right = m.camera;

@@ -19,7 +19,7 @@ struct GeneratorConfig {
     CameraConfig camera;
     ImuConfig imu_config;
     double stereo_baseline = 0.3; // m
-    double camera_yaw_deg = 0;    // cameras turned about the body's z axis (90: looking left, the pair beside)
+    double camera_yaw_deg = 0; // cameras turned about the body's z axis (90: looking left, the pair beside)
 };
 
 /// "lidar,rgbd,stereo,imu" (any subset) into the config's switches; throws std::invalid_argument.
