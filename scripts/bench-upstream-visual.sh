@@ -9,6 +9,11 @@
 #   synthetic_stereo SYNTH_FRAMES frames (default 600: 120 m of a 30 m-radius loop), SE(3), and the drift:
 #                    slam-eval --kitti's segment errors (translation % and rotation deg per 100 m, over the
 #                    100 m segments: needs SYNTH_FRAMES >= 500)
+#   synthetic_mono   the same loop, its RGB camera only (--sensors rgbd): ORB-SLAM2, LSD-SLAM and orb in mono,
+#                    Sim(3), the drift after Sim(3) (one scale for the whole run)
+#   synthetic_side   the same 120 m with the camera looking sideways (--camera-yaw 90, into the loop) at
+#                    40 Hz (2 x SYNTH_FRAMES frames, 0.1 m a frame): the motion LSD-SLAM's initialisation
+#                    wants (images/lsd-slam/README.md), mono as synthetic_mono
 # Every run REPEATS times (default 3: ORB-SLAM2 and LSD-SLAM run mapping in threads of their own and are not
 # deterministic; orb's figures repeat too, for its timing spread). Per run: poses evaluated (the final,
 # keyframe-optimised ones when a run has them), ATE, per-frame compute (median, p95: slam-run's timing
@@ -31,6 +36,10 @@ kitti=$(need_data kitti/odometry/dataset/sequences/03)
 "$bin/slam-convert" kitti "$kitti" -o "$tmp/kitti03.slf" 2> /dev/null
 "$bin/slam-convert" synthetic --sensors rgbd,stereo --frames "$frames" --trajectory loop --speed 4 --rate 20 \
   --quiet -o "$tmp/synthetic.slf"
+"$bin/slam-convert" synthetic --sensors rgbd --frames "$frames" --trajectory loop --speed 4 --rate 20 \
+  --quiet -o "$tmp/synthetic_mono.slf"
+"$bin/slam-convert" synthetic --sensors rgbd --frames $((2 * frames)) --trajectory loop --speed 4 --rate 40 \
+  --camera-yaw 90 --quiet -o "$tmp/synthetic_side.slf"
 
 # CASE INPUT ALIGN, then per algorithm LABEL=slam-run arguments (an image's name: its image is used).
 cases=(
@@ -40,6 +49,8 @@ cases=(
   "kitti03_stereo kitti03 se3|orb-slam2=orb-slam2 --param mode=stereo|orb=orb --param mode=stereo"
   "synthetic_rgbd synthetic se3|orb-slam2=orb-slam2 --param mode=rgbd|orb=orb --param mode=rgbd"
   "synthetic_stereo synthetic se3|orb-slam2=orb-slam2 --param mode=stereo|orb=orb --param mode=stereo"
+  "synthetic_mono synthetic_mono sim3|orb-slam2=orb-slam2 --param mode=mono|lsd-slam=lsd-slam|orb=orb --param mode=mono"
+  "synthetic_side synthetic_side sim3|orb-slam2=orb-slam2 --param mode=mono|lsd-slam=lsd-slam|orb=orb --param mode=mono"
 )
 for r in $(seq 1 "$repeats"); do
   for c in "${cases[@]}"; do
@@ -55,8 +66,8 @@ for r in $(seq 1 "$repeats"); do
       "$bin/slam-run" "${args[@]}" "${image[@]}" --quiet < "$tmp/$input.slf" > "$out.slf" 2> "$out.err" ||
         echo "bench-upstream-visual: $label on $name: $(tail -n 1 "$out.err")" >&2
       "$bin/slam-eval" --json --no-fail-events --align "$align" -i "$out.slf" > "$out.json" 2> /dev/null || true
-      if [ "$input" = synthetic ]; then
-        "$bin/slam-eval" --json --no-fail-events --kitti --align se3 -i "$out.slf" > "$out.kitti.json" 2> /dev/null || true
+      if [[ "$input" == synthetic* ]]; then
+        "$bin/slam-eval" --json --no-fail-events --kitti --align "$align" -i "$out.slf" > "$out.kitti.json" 2> /dev/null || true
       fi
     done
   done
@@ -77,7 +88,11 @@ result = {"datasets": {"teddy": "tum rgbd_dataset_freiburg3_teddy (the shared sl
                        "euroc": "euroc V1_01_easy (the shared slice, 30 pairs)",
                        "kitti03": "kitti odometry sequence 03 (the shared slice, 5 pairs)",
                        "synthetic": f"slam-convert synthetic --sensors rgbd,stereo --frames {frames} --trajectory loop "
-                                    f"--speed 4 --rate 20 ({frames / 20 * 4:.0f} m)"},
+                                    f"--speed 4 --rate 20 ({frames / 20 * 4:.0f} m)",
+                       "synthetic_mono": f"slam-convert synthetic --sensors rgbd --frames {frames} --trajectory loop "
+                                         f"--speed 4 --rate 20 (its RGB camera)",
+                       "synthetic_side": f"slam-convert synthetic --sensors rgbd --frames {2 * frames} --trajectory loop "
+                                         f"--speed 4 --rate 40 --camera-yaw 90 (its RGB camera, looking sideways)"},
           "repeats": repeats, "cases": {}, "nproc": os.cpu_count()}
 for c in cases:
     head, *algs = c.split("|")
@@ -86,7 +101,7 @@ for c in cases:
     for a in (x.split("=")[0] for x in algs):
         js = [load(f"{name}.{a}.{r}.json") for r in range(1, repeats + 1)]
         runs[a] = {k: spread([get(j, *p) for j in js]) for k, p in metrics.items()}
-        if data == "synthetic":
+        if data.startswith("synthetic"):
             ks = [load(f"{name}.{a}.{r}.kitti.json") for r in range(1, repeats + 1)]
             runs[a].update({k: spread([get(j, *p) for j in ks]) for k, p in drift.items()})
     ratios = {}

@@ -4,7 +4,7 @@ set(orb_libs slam_stream nlohmann_json::nlohmann_json)
 # The undistortion unit test calls the library directly (when orb is built).
 if(NOT SLAMFUSE_ALGORITHMS OR "orb" IN_LIST SLAMFUSE_ALGORITHMS)
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
-  list(APPEND orb_tests test_undistort.cpp test_places.cpp)
+  list(APPEND orb_tests test_undistort.cpp test_places.cpp test_two_view.cpp)
   list(APPEND orb_libs slam_algorithms opencv_imgcodecs)
 endif()
 slamfuse_add_tests(test_algorithms_orb ${orb_tests} LIBS ${orb_libs})

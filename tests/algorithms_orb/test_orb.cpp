@@ -123,6 +123,15 @@ TEST_CASE("orb mono: teddy up to scale (Sim(3)), never the mirrored motion, and 
     MESSAGE("orb mono teddy from frame 60: ATE (sim3) " << ate(jl) << " m");
     CHECK(ate(jl) < 0.02);
     CHECK(jl["ape"]["rot_deg"]["max"].get<double>() < 10);
+    // Forward motion (the synthetic loop, 0.1 m a frame): its parallax grows slowly, none at the focus of
+    // expansion; the forward baseline needs 1 degree, not 3 (3 would wait until frame 84 of 100).
+    const std::string forward =
+        run_orb(converted("synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3"),
+                "--param mode=mono");
+    const nlohmann::json jf = evaluate(forward, "--align sim3");
+    MESSAGE("orb mono synthetic loop, forward: ATE (sim3) " << ate(jf) << " m, " << jf["pairs"] << " poses");
+    CHECK(jf["pairs"].get<int>() >= 90);
+    CHECK(ate(jf) < 0.2); // 2 % of the 10 m path
     // V1_01's frames come from a drone on the ground: no parallax, so no two-view initialisation.
     const RunOutput rest = read_run_output(run_orb(converted(euroc()), "--param mode=mono"));
     CHECK(rest.poses.empty());

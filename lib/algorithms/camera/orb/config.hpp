@@ -41,6 +41,7 @@ struct OrbConfig {
     // Median parallax needed: below about 3 degrees a short, shallow baseline can give the mirrored
     // motion (the bas-relief ambiguity), kept for the whole run (docs/orb-vs-orb-slam2.md, section 1).
     double init_parallax_deg = 3.0;
+    double init_forward_parallax_deg = 1.0; // when the baseline is within 30 deg of the optical axis
     // New points of a keyframe triangulated against this many previous keyframes (ORB-SLAM2: against
     // its covisible keyframes); the previous one alone gives short baselines.
     int mono_triangulate_keyframes = 5;

@@ -184,7 +184,9 @@ SLAMFUSE_REGISTER_ALGORITHM(algorithm::describe<OrbConfig>(
         .integer("ba_iterations", &OrbConfig::ba_iterations, at_least(1),
                  "Levenberg-Marquardt iterations of each bundle adjustment")
         .number("init_parallax_deg", &OrbConfig::init_parallax_deg, above(0),
-                "monocular: median parallax needed to initialise")
+                "monocular: median parallax needed to initialise (a baseline across the image)")
+        .number("init_forward_parallax_deg", &OrbConfig::init_forward_parallax_deg, above(0),
+                "monocular: median parallax needed when the baseline is within 30 deg of the optical axis")
         .integer("mono_triangulate_keyframes", &OrbConfig::mono_triangulate_keyframes, at_least(1),
                  "monocular: a keyframe's new points triangulated against this many previous keyframes"),
     [](const OrbConfig& c) { return std::make_unique<Orb>(c); }));

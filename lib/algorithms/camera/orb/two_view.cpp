@@ -82,9 +82,16 @@ TwoViewStatus two_view(const Frame& a, const Frame& b, const Pinhole& camera, co
     if (static_cast<int>(out.points.size()) < config.init_matches / 2) return TwoViewStatus::FewMatches;
     std::nth_element(parallax.begin(), parallax.begin() + static_cast<long>(parallax.size() / 2),
                      parallax.end());
-    if (parallax[parallax.size() / 2] < config.init_parallax_deg * std::numbers::pi / 180)
+    if (parallax[parallax.size() / 2] <
+        needed_parallax_deg(T_ba.inverse().translation(), config) * std::numbers::pi / 180)
         return TwoViewStatus::LowParallax;
     return TwoViewStatus::Ok;
+}
+
+double needed_parallax_deg(const Eigen::Vector3d& baseline, const OrbConfig& config) {
+    const double off_axis_deg =
+        std::acos(std::clamp(std::abs(baseline.normalized().z()), 0.0, 1.0)) * 180 / std::numbers::pi;
+    return off_axis_deg <= kForwardConeDeg ? config.init_forward_parallax_deg : config.init_parallax_deg;
 }
 
 int triangulate_new(Map& map, int newer, int older, const Pinhole& camera, const OrbConfig& config,

@@ -28,6 +28,14 @@ enum class TwoViewStatus { Ok, FewMatches, LowParallax };
 TwoViewStatus two_view(const Frame& a, const Frame& b, const Pinhole& camera, const OrbConfig& config,
                        TwoView& out);
 
+/// The median parallax two views need to initialise, by the direction of the baseline (the second camera's
+/// centre in the first camera's frame): init_forward_parallax_deg within kForwardConeDeg of the optical axis,
+/// else init_parallax_deg. A baseline across the image can be confused with a rotation (the bas-relief
+/// ambiguity: the mirrored motion, docs/orb-vs-orb-slam2.md) unless the parallax is large; a forward or
+/// backward one has no rotational twin, and its parallax grows slowly (none at the focus of expansion).
+inline constexpr double kForwardConeDeg = 30;
+double needed_parallax_deg(const Eigen::Vector3d& baseline, const OrbConfig& config);
+
 /// New map points from keypoints of keyframe `newer` without a point matched (brute force, ratio test)
 /// to keypoints of `older` without one. Returns how many were made.
 int triangulate_new(Map& map, int newer, int older, const Pinhole& camera, const OrbConfig& config,
