@@ -125,9 +125,9 @@ TEST_CASE("orb mono: teddy up to scale (Sim(3)), never the mirrored motion, and 
     CHECK(jl["ape"]["rot_deg"]["max"].get<double>() < 10);
     // Forward motion (the synthetic loop, 0.1 m a frame): its parallax grows slowly, none at the focus of
     // expansion; the forward baseline needs 1 degree, not 3 (3 would wait until frame 84 of 100).
-    const std::string forward =
-        run_orb(converted("synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3"),
-                "--param mode=mono");
+    const std::string forward = run_orb(
+        converted("synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3"),
+        "--param mode=mono");
     const nlohmann::json jf = evaluate(forward, "--align sim3");
     MESSAGE("orb mono synthetic loop, forward: ATE (sim3) " << ate(jf) << " m, " << jf["pairs"] << " poses");
     CHECK(jf["pairs"].get<int>() >= 90);

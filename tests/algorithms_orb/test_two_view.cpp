@@ -18,7 +18,8 @@ Eigen::Vector3d off_axis(double deg, double length = 1) {
 }
 } // namespace
 
-TEST_CASE("orb two views: a forward or backward baseline needs 1 degree of parallax, one across the image 3") {
+TEST_CASE(
+    "orb two views: a forward or backward baseline needs 1 degree of parallax, one across the image 3") {
     const OrbConfig config; // defaults: 3 and 1
     CHECK(needed_parallax_deg(off_axis(0), config) == 1);
     CHECK(needed_parallax_deg(off_axis(180, 0.2), config) == 1); // backward, any length
