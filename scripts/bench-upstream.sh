@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The seed LiDAR systems themselves (in their images, through slam-run --image) beside their built-in
 # counterparts, in one run on this machine: kiss vs KISS-ICP, loam vs F-LOAM, vs A-LOAM and vs LeGO-LOAM
-# (loam runs once), and loam with one deskew pass (`loam:deskew_passes=0`, an ALGORITHM:PARAM=VALUE
-# variant) vs F-LOAM. A system that returns a final trajectory (LeGO-LOAM's key poses) is evaluated on it
+# (loam runs once), and kiss and loam with one deskew pass and registration a scan (`kiss:deskew_passes=0`,
+# `loam:deskew_passes=0`, ALGORITHM:PARAM=VALUE variants; upstream KISS-ICP registers once) vs KISS-ICP and
+# F-LOAM. A system that returns a final trajectory (LeGO-LOAM's key poses) is evaluated on it
 # (slam-eval's default) and on its per-scan poses (`--poses online`); the corridors' segment errors are
 # always of the per-scan poses.
 # 1. The 40-frame KITTI raw slice, REPEATS times (default 3): ATE after SE(3) and unaligned (nearest
@@ -25,7 +26,7 @@ DOCKER_HOST=$("$root/scripts/docker/host.sh" "$build/docker")
 export DOCKER_HOST
 repeats=${REPEATS:-3}
 frames=${SYNTH_FRAMES:-1000}
-pairs=("kiss kiss-icp" "loam floam" "loam:deskew_passes=0 floam" "loam aloam" "loam lego-loam")
+pairs=("kiss kiss-icp" "kiss:deskew_passes=0 kiss-icp" "loam floam" "loam:deskew_passes=0 floam" "loam aloam" "loam lego-loam")
 algorithms=$(printf '%s\n' "${pairs[@]}" | tr ' ' '\n' | awk '!seen[$0]++')
 "$bin/slam-convert" kitti --no-images "$data/kitti/raw/2011_09_26/2011_09_26_drive_0013_sync" -o "$tmp/kitti.slf"
 "$bin/slam-convert" synthetic --sensors lidar --trajectory corridor --speed 10 --frames "$frames" --beams 64 \
