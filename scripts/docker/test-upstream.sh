@@ -99,7 +99,7 @@ sequence() {
     check "  a complete stream, a timing record for each of the $frames frames, $min_poses poses or more" \
       complete "$out" "$frames" "$min_poses"
   fi
-  for align in se3 none sim3; do
+  for align in se3 none sim3 origin; do
     [ -n "$(bound "$name" "${key}_$align")" ] || continue
     bounded=1
     check "  ATE ($align) within its bound" ate "$out" "$align" "$(bound "$name" "${key}_$align")" "${eval_args[@]}"
@@ -283,6 +283,16 @@ lsd_slam() {
   min_poses=190
   sequence lsd-slam lsd-slam synth_side "$dir/synth-side.slf" 100 "a synthetic loop, camera looking sideways (100 frames, 10 m)"
   check "  online and final poses: at least 95 and 95" lsd_poses "$dir/lsd-slam.synth_side.slf" 95 95
+  # The crop: 344 x 264 is cut to the centred 336 x 256 (multiples of 16), the principal point moved.
+  "$bin/slam-convert" synthetic --sensors rgbd --frames 100 --trajectory loop --speed 2 --rate 20 --seed 3 \
+    --camera-yaw 90 --width 344 --height 264 --quiet -o "$dir/synth-crop.slf"
+  sequence lsd-slam lsd-slam synth_crop "$dir/synth-crop.slf" 100 "the same loop at 344 x 264 (cropped to 336 x 256)"
+  # Undistortion and crop on real images: EuRoC V1_01's cam0 (752 x 480, radtan) with the drone at rest.
+  "$bin/slam-convert" euroc "$data/euroc/V1_01_easy" \
+    --groundtruth "$data/euroc/V1_01_easy/mav0/state_groundtruth_estimate0/groundtruth_tum.txt" -o "$dir/euroc.slf" 2> /dev/null
+  min_poses=60 eval_args=(--poses online) # at rest: its online poses against the start (origin alignment)
+  sequence lsd-slam lsd-slam euroc "$dir/euroc.slf" 30 "EuRoC V1_01 cam0 (radtan, cropped to 736 x 480), at rest"
+  eval_args=()
   min_poses=""
   faults lsd-slam lsd-slam "$dir/teddy.slf"
 }
