@@ -6,6 +6,7 @@
 #include "stream/writer.hpp"
 
 #include <doctest/doctest.h>
+#include <fstream>
 #include <set>
 
 namespace slamfuse::test::orb {
@@ -26,6 +27,13 @@ std::string run_orb(const std::string& in, const std::string& params) {
     const Run r = sh(bin("slam-run") + " orb " + params + " < '" + in + "' > '" + out + "'");
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
     return out;
+}
+
+std::string fuzz_stream(const std::string& in, const std::string& config_json, const std::string& base) {
+    std::ofstream(base + ".json") << config_json;
+    const Run r = sh(bin("slam-fuzz") + " -c '" + base + ".json' < '" + in + "' > '" + base + ".slam'");
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    return base + ".slam";
 }
 
 nlohmann::json evaluate(const std::string& run_output, const std::string& options) {

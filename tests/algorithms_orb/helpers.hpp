@@ -15,6 +15,9 @@ namespace slamfuse::test::orb {
 const std::string& converted(const std::string& args);
 /// slam-run orb PARAMS < in > out; returns out. Requires exit code 0.
 std::string run_orb(const std::string& in, const std::string& params = "");
+/// `in` through `slam-fuzz -c BASE.json` (the config written there) into BASE.slam; returns that path.
+/// Requires exit code 0.
+std::string fuzz_stream(const std::string& in, const std::string& config_json, const std::string& base);
 /// slam-eval --json OPTIONS < run_output.
 nlohmann::json evaluate(const std::string& run_output, const std::string& options = "");
 double ate(const nlohmann::json& j);

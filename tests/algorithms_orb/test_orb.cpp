@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <doctest/doctest.h>
-#include <fstream>
 
 using namespace slamfuse;
 using namespace slamfuse::test;
@@ -93,14 +92,10 @@ TEST_CASE("orb rgbd and stereo: a synthetic loop against its exact ground truth"
 
 /// Teddy (camera and depth) without its first `frames` frames: a run that starts later in the sequence.
 static std::string teddy_from(int frames) {
-    const std::string config = temp_dir() + "/teddy_from" + std::to_string(frames) + ".json";
-    std::ofstream(config) << R"({"rules": [{"kinds": ["camera", "depth"], "frames": {"ranges": [[0, )"
-                          << frames - 1 << R"(]]}, "perturb": [{"kind": "drop"}]}]})";
-    const std::string out = temp_dir() + "/teddy_from" + std::to_string(frames) + ".slam";
-    const Run r =
-        sh(bin("slam-fuzz") + " -c '" + config + "' < '" + converted(teddy()) + "' > '" + out + "'");
-    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    return out;
+    return fuzz_stream(converted(teddy()),
+                       R"({"rules": [{"kinds": ["camera", "depth"], "frames": {"ranges": [[0, )" +
+                           std::to_string(frames - 1) + R"(]]}, "perturb": [{"kind": "drop"}]}]})",
+                       temp_dir() + "/teddy_from" + std::to_string(frames));
 }
 
 TEST_CASE("orb mono: teddy up to scale (Sim(3)), never the mirrored motion, and a drone at rest never "

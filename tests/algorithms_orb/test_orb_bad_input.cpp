@@ -5,7 +5,6 @@
 #include "support.hpp"
 
 #include <doctest/doctest.h>
-#include <fstream>
 
 using namespace slamfuse;
 using namespace slamfuse::test;
@@ -29,14 +28,10 @@ const std::string& teddy45() {
 /// `in` (teddy45 by default) through slam-fuzz with one rule on frames 20-29.
 std::string fuzzed(const std::string& name, const std::string& kinds, const std::string& perturb,
                    const std::string& in = teddy45()) {
-    const std::string config = temp_dir() + "/" + name + ".json";
-    std::ofstream(config) << R"({"rules": [{"kinds": [")" << kinds << R"("], "frames": {"ranges": [[20, 29]]},
-        "perturb": [)" << perturb
-                          << "]}]}";
-    const std::string out = temp_dir() + "/" + name + ".slam";
-    const Run r = sh(bin("slam-fuzz") + " -c '" + config + "' < '" + in + "' > '" + out + "'");
-    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    return out;
+    return fuzz_stream(in,
+                       R"({"rules": [{"kinds": [")" + kinds +
+                           R"("], "frames": {"ranges": [[20, 29]]}, "perturb": [)" + perturb + "]}]}",
+                       temp_dir() + "/" + name);
 }
 
 bool has(const RunOutput& run, std::uint64_t frame, stream::EventKind kind) {

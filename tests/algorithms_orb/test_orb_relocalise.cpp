@@ -48,16 +48,13 @@ std::map<std::uint64_t, double> per_frame_ape(const std::string& csv) {
 /// `clean` with its camera frames [first, last] darkened by `delta` (slam-fuzz's native config), through
 /// orb in RGB-D mode, in `dir`; the path of slam-run's output.
 std::string run_darkened(const std::string& dir, const std::string& clean, int first, int last, int delta) {
-    {
-        std::ofstream config(dir + "/dark.json");
-        config << R"({"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera"], "frames": {"ranges": [[)"
-               << first << ", " << last << R"(]]}, "perturb": [{"kind": "brightness", "delta": )" << delta
-               << "}]}]}";
-    }
-    const Run fuzz =
-        sh(bin("slam-fuzz") + " -c '" + dir + "/dark.json' < '" + clean + "' > '" + dir + "/dark.slam'");
-    REQUIRE_MESSAGE(fuzz.exit_code == 0, fuzz.err);
-    return run_orb(dir + "/dark.slam", "--param mode=rgbd");
+    const std::string dark = fuzz_stream(
+        clean,
+        R"({"schema": "slamfuse.fuzz/1", "rules": [{"kinds": ["camera"], "frames": {"ranges": [[)" +
+            std::to_string(first) + ", " + std::to_string(last) +
+            R"(]]}, "perturb": [{"kind": "brightness", "delta": )" + std::to_string(delta) + "}]}]}",
+        dir + "/dark");
+    return run_orb(dark, "--param mode=rgbd");
 }
 
 /// A complete run with one tracking-lost event, at `lost_at`, and one relocalised event within the

@@ -69,6 +69,7 @@ TwoViewStatus two_view(const Frame& a, const Frame& b, const Pinhole& camera, co
     out = {T_ba, {}, {}};
     std::vector<double> parallax;
     const double min_parallax = 0.25 * std::numbers::pi / 180;
+    const Eigen::Vector3d cb = T_ba.inverse().translation(); // b's centre in a's frame
     for (std::size_t i = 0; i < m.size(); ++i) {
         if (!mask.at<unsigned char>(static_cast<int>(i))) continue;
         const auto X = triangulate(Eigen::Isometry3d::Identity(), T_ba, {pa[i].x, pa[i].y},
@@ -76,14 +77,12 @@ TwoViewStatus two_view(const Frame& a, const Frame& b, const Pinhole& camera, co
         if (!X) continue;
         out.pairs.emplace_back(m[i].point, m[i].keypoint);
         out.points.push_back(*X);
-        const Eigen::Vector3d cb = T_ba.inverse().translation();
         parallax.push_back(std::acos(std::clamp(X->normalized().dot((*X - cb).normalized()), -1.0, 1.0)));
     }
     if (static_cast<int>(out.points.size()) < config.init_matches / 2) return TwoViewStatus::FewMatches;
     std::nth_element(parallax.begin(), parallax.begin() + static_cast<long>(parallax.size() / 2),
                      parallax.end());
-    if (parallax[parallax.size() / 2] <
-        needed_parallax_deg(T_ba.inverse().translation(), config) * std::numbers::pi / 180)
+    if (parallax[parallax.size() / 2] < needed_parallax_deg(cb, config) * std::numbers::pi / 180)
         return TwoViewStatus::LowParallax;
     return TwoViewStatus::Ok;
 }
